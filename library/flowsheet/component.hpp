@@ -2,7 +2,9 @@
 // stream, a reactor, a CFD zone. A component declares its parameters (Schema) and ports
 // (PortSpec) at registration; the engine checks the YAML and the wiring against them,
 // then drives the component through the Component interface: receive/publish port data
-// at coupling times, advance with its own step, and save/restore its complete state.
+// at coupling times only, advance on its own time grid (flowsheet/step_clock.hpp: its
+// preferred step fitted into each coupling interval), and save/restore its complete
+// state. Outputs only read it (probe, particle_snapshot, save).
 //
 //   components:
 //     wood: {type: particles/single, diameter: 10 mm, material: wood, ...}
@@ -53,18 +55,24 @@ class Component {
 
   const std::string& name() const { return name_; }
 
-  // Data exchange at coupling times.
-  // publish() hands data over: extensive data (sources) are reset by the publisher.
+  // Data exchange at coupling times (never at output times).
+  // publish() hands data over: extensive data (sources) are reset by the publisher. After
+  // restore() from a checkpoint (always written at a coupling time, after the exchange),
+  // publish() must give the data of that exchange again (extensive data: nothing more).
   virtual std::shared_ptr<const PortData> publish(const std::string& port);
   virtual void receive(const std::string& port, std::shared_ptr<const PortData> data);
 
   // Called once after all connections are made and the first exchange, before stepping.
   virtual void initialize(double /*t*/) {}
 
-  // The step this component wants; the scheduler divides each coupling interval into
-  // equal steps no longer than this.
+  // The step this component wants (infinite: no dynamics of its own). The scheduler
+  // divides each coupling interval into equal steps no longer than this, whatever the
+  // outputs are.
   virtual double preferred_step() const = 0;
-  virtual void advance(double t, double dt) = 0;
+  // Takes `steps` steps of dt from time t (a point of the component's grid). Several steps
+  // come in one call where the scheduler has no reason to stop in between, so a component
+  // may fuse them (the DEM's half kicks); dt is the same for the whole coupling interval.
+  virtual void advance(double t, double dt, long steps) = 0;
 
   // Current value of a probe quantity declared in the component's ComponentInfo or in
   // extra_probes() (quantities that depend on the configuration, e.g. of its processes).

@@ -2,13 +2,18 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
+#include <functional>
+#include <iomanip>
 #include <map>
 #include <set>
+#include <sstream>
 
 #include "core/schema.hpp"
 #include "core/strings.hpp"
 #include "core/units.hpp"
 #include "flowsheet/resources.hpp"
+#include "flowsheet/step_clock.hpp"
 
 namespace xdem::flowsheet {
 namespace {
@@ -18,7 +23,8 @@ std::shared_ptr<Schema> time_schema() {
   s->quantity("start", "s", "simulated start time").defaults("0 s").min(0.0);
   s->quantity("end", "s", "simulated end time").required().positive();
   s->quantity("coupling", "s",
-              "coupling interval: port data are exchanged this often (default: output_every, else end/100)")
+              "coupling interval: port data are exchanged this often, and nowhere else (default: 1/100 of the "
+              "simulated time, rounded down to 1, 2 or 5 x 10^k)")
       .positive();
   s->quantity("output_every", "s", "default interval of the outputs that give no 'every'").positive();
   return s;
@@ -28,6 +34,12 @@ std::shared_ptr<Schema> connection_schema() {
   auto s = std::make_shared<Schema>();
   s->string("from", "providing port, as component.port").required();
   s->string("to", "receiving port, as component.port").required();
+  s->quantity("every", "s", "coupling interval of this connection, a multiple of time.coupling (default: time.coupling)")
+      .positive();
+  s->choice("order", {"parallel", "sequential"},
+            "parallel: both sides advance with the data of the interval's start (Jacobi); sequential: the provider "
+            "advances first and the receiver uses its data at the interval's end (Gauss-Seidel)")
+      .defaults("parallel");
   return s;
 }
 
@@ -57,6 +69,12 @@ bool valid_name(const std::string& n) {
   return std::all_of(n.begin(), n.end(), [](char c) {
     return std::islower(static_cast<unsigned char>(c)) || std::isdigit(static_cast<unsigned char>(c)) || c == '_';
   });
+}
+
+std::string seconds(double t) {
+  std::ostringstream os;
+  os << std::setprecision(6) << t << " s";
+  return os.str();
 }
 
 // "comp.port" -> (comp, port), located errors.
@@ -102,7 +120,9 @@ Flowsheet Flowsheet::load(const std::string& path, const std::vector<std::string
   if (fs.time_.end <= fs.time_.start) time.fail("end", "time.end must be after time.start");
   const double span = fs.time_.end - fs.time_.start;
   const double output_every = time.has("output_every") ? time.quantity("output_every") : 0.0;
-  fs.time_.coupling = time.has("coupling") ? time.quantity("coupling") : (output_every > 0 ? output_every : span / 100);
+  // The default does not depend on the outputs: what a run computes never depends on
+  // what it writes.
+  fs.time_.coupling = time.has("coupling") ? time.quantity("coupling") : round_step_down(span / 100);
   if (fs.time_.coupling > span) time.fail("coupling", "the coupling interval is longer than the simulated time");
 
   // --- components
@@ -146,10 +166,12 @@ Flowsheet Flowsheet::load(const std::string& path, const std::vector<std::string
     where.fail("component '" + comp + "' has no port '" + port + "'; " + suggest(port, names));
   };
   std::map<std::string, SourceLocation> fed;  // "comp.port" of In ports already connected
+  std::map<std::string, SourceLocation> handed;  // "comp.port" of Out ports with extensive quantities, connected
   if (top.given("connections")) {
     Config list = top.node("connections");
     for (std::size_t i = 0; i < list.size(); ++i) {
       Config c = list[i];
+      const Parameters cp(connection_schema(), c);
       auto [fc, fp] = split_port(c["from"]);
       auto [tc, tp] = split_port(c["to"]);
       const PortSpec& from = find_port(c["from"], fc, fp);
@@ -186,8 +208,57 @@ Flowsheet Flowsheet::load(const std::string& path, const std::vector<std::string
       const std::string key = tc + "." + tp;
       if (fed.count(key)) c["to"].fail("port '" + key + "' is already fed by the connection at " + fed[key].str());
       fed[key] = c.location();
-      fs.connections_.push_back(Connection{fc, fp, tc, tp, c.location()});
+      // An extensive quantity is handed over once: a second receiver would get nothing.
+      std::string extensive;
+      for (const auto& q : from.quantities)
+        if (q.extensive) extensive += (extensive.empty() ? "" : ", ") + q.name;
+      if (!extensive.empty()) {
+        if (handed.count(from_name))
+          c["from"].fail("port '" + from_name + "' hands over extensive quantities (" + extensive +
+                         ") and already feeds the connection at " + handed[from_name].str() +
+                         "; each amount leaves once, so a second receiver would get nothing: connect it to one receiver");
+        handed[from_name] = c.location();
+      }
+      Connection conn{fc, fp, tc, tp, fs.time_.coupling, ExchangeOrder::Parallel, c.location()};
+      if (cp.has("every")) {
+        conn.every = cp.quantity("every");
+        if (!is_whole_multiple(conn.every, fs.time_.coupling))
+          cp.fail("every", "the coupling interval " + seconds(conn.every) + " of a connection must be a whole multiple of "
+                           "time.coupling (" + seconds(fs.time_.coupling) + "), on whose multiples the components step");
+        if (conn.every > span) cp.fail("every", "the coupling interval is longer than the simulated time");
+      }
+      if (cp.string("order") == "sequential") conn.order = ExchangeOrder::Sequential;
+      fs.connections_.push_back(conn);
     }
+  }
+  // Sequential connections order the components' advance (provider first): no cycles.
+  {
+    std::map<std::string, std::vector<const Connection*>> out_edges;
+    for (const auto& c : fs.connections_)
+      if (c.order == ExchangeOrder::Sequential) out_edges[c.from_component].push_back(&c);
+    std::map<std::string, int> mark;  // 0 new, 1 on the chain, 2 done
+    std::vector<const Connection*> chain;
+    std::function<void(const std::string&)> visit = [&](const std::string& n) {
+      mark[n] = 1;
+      for (const Connection* c : out_edges[n]) {
+        chain.push_back(c);
+        if (mark[c->to_component] == 1) {
+          std::string cycle;
+          bool in_cycle = false;
+          for (const Connection* e : chain) {
+            in_cycle = in_cycle || e->from_component == c->to_component;
+            if (in_cycle) cycle += (cycle.empty() ? "" : ", ") + e->label();
+          }
+          throw InputError(c->where, "sequential connections form a cycle (" + cycle +
+                                         "): the providing side cannot advance first in both; make one of them parallel");
+        }
+        if (mark[c->to_component] == 0) visit(c->to_component);
+        chain.pop_back();
+      }
+      mark[n] = 2;
+    };
+    for (const auto& [n, _] : out_edges)
+      if (mark[n] == 0) visit(n);
   }
   for (const auto& cname : comps.keys())
     for (const auto& p : ports[cname])
@@ -211,6 +282,20 @@ Flowsheet Flowsheet::load(const std::string& path, const std::vector<std::string
       base.type = type == "vtk" ? OutputType::Vtk : type == "probe" ? OutputType::Probe : OutputType::Checkpoint;
       base.every = p.has("every") ? p.quantity("every") : output_every;
       base.where = o.location();
+      // A restart continues bit for bit from a state in which every connection has just
+      // exchanged: checkpoints fall on coupling times of all of them.
+      if (base.type == OutputType::Checkpoint && base.every > 0 && base.every < span) {
+        const SourceLocation at = p.given("every") ? o["every"].location() : o.location();
+        if (!is_whole_multiple(base.every, fs.time_.coupling))
+          throw InputError(at, "checkpoints are written at coupling times (a restart continues bit for bit from there): "
+                               "every " + seconds(base.every) + " is not a multiple of time.coupling (" +
+                               seconds(fs.time_.coupling) + ")");
+        for (const auto& c : fs.connections_)
+          if (!is_whole_multiple(base.every, c.every))
+            throw InputError(at, "checkpoints are written at coupling times (a restart continues bit for bit from there): "
+                                 "every " + seconds(base.every) + " is not a multiple of the interval " + seconds(c.every) +
+                                 " of the connection " + c.label() + " at " + c.where.str());
+      }
       if (base.type != OutputType::Probe) {
         fs.outputs_.push_back(base);
         continue;

@@ -2,13 +2,15 @@
 // built. Loading does every check before anything runs: the schema of the file and of
 // each component (unknown keys with the closest names, units and dimensions, bounds),
 // every connection (ports exist, directions and kinds match, carried quantities and
-// their dimensions agree, no dangling required port, no port fed twice), and every
-// output and probe. Errors are InputErrors at the offending YAML line.
+// their dimensions agree, no dangling required port, no port fed twice, an extensive
+// port feeds one receiver only, intervals are multiples of time.coupling, sequential
+// connections form no cycle), and every output and probe (checkpoints fall on coupling
+// times, so that a restart continues bit for bit). Errors are InputErrors at the offending YAML line.
 //
 //   flowsheet: particle_heatup
 //   time: {end: 600 s, output_every: 5 s}
 //   components: {gas: {type: fluid/uniform_stream, ...}, wood: {type: particles/single, ...}}
-//   connections: [{from: gas.fluid, to: wood.surroundings}]
+//   connections: [{from: gas.fluid, to: wood.surroundings, every: 1 s, order: parallel}]
 //   outputs: [{type: vtk, every: 10 s}, {type: probe, quantity: wood.T_centre, every: 1 s}]
 #pragma once
 
@@ -21,9 +23,20 @@
 
 namespace xdem::flowsheet {
 
+// How a connection orders its exchange within a coupling interval [T0, T1]:
+//   parallel (Jacobi, the default): both sides advance over the interval with what they
+//     had at T0, then exchange at T1;
+//   sequential (Gauss-Seidel): the providing side advances to T1 first and hands over its
+//     data at T1, with which the receiving side then advances over the interval (the
+//     provider is then ahead of the others between coupling times, and sampled so).
+enum class ExchangeOrder { Parallel, Sequential };
+
 struct Connection {
   std::string from_component, from_port, to_component, to_port;
+  double every = 0.0;  // s, coupling interval of this connection (a multiple of time.coupling)
+  ExchangeOrder order = ExchangeOrder::Parallel;
   SourceLocation where;
+  std::string label() const { return from_component + "." + from_port + " -> " + to_component + "." + to_port; }
 };
 
 enum class OutputType { Vtk, Probe, Checkpoint };
@@ -38,7 +51,7 @@ struct OutputSpec {
 struct TimeSpec {
   double start = 0.0;
   double end = 0.0;
-  double coupling = 0.0;  // coupling interval; the scheduler also stops at every output time
+  double coupling = 0.0;  // base coupling interval: components' grids contain its multiples
 };
 
 struct Resources;  // databases shared by the components

@@ -6,6 +6,8 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <functional>
+#include <set>
 #include <iomanip>
 #include <sstream>
 
@@ -38,11 +40,34 @@ std::string time_label(double t) {
 }  // namespace
 
 Simulation::Simulation(Flowsheet& flowsheet, RunOptions options) : fs_(flowsheet), opt_(std::move(options)) {
-  t_ = fs_.time().start;
-  for (const auto& c : fs_.components())
+  const TimeSpec& ts = fs_.time();
+  t_ = ts.start;
+  const auto& comps = fs_.components();
+  std::map<std::string, std::size_t> index;
+  for (std::size_t i = 0; i < comps.size(); ++i) {
+    const auto& c = comps[i];
     if (c->has_particles()) particle_components_.push_back(c->name());
+    const double h = c->preferred_step();
+    if (!(h > 0.0)) throw std::logic_error("component '" + c->name() + "' prefers a step that is not positive");
+    clocks_.emplace_back(ts.start, ts.end, ts.coupling, h);
+    index[c->name()] = i;
+  }
   for (const auto& o : fs_.outputs())
     if (o.type == OutputType::Probe) probe_specs_.push_back(&o);
+  for (const auto& c : fs_.connections())
+    links_.push_back(Link{&c, index.at(c.from_component), index.at(c.to_component), ts.start, "exchange " + c.label()});
+  // Advance order: flowsheet order, except that the provider of a sequential connection
+  // goes before its receiver (the loader has ruled out cycles).
+  std::vector<int> state(comps.size(), 0);
+  std::function<void(std::size_t)> place = [&](std::size_t i) {
+    if (state[i] != 0) return;
+    state[i] = 1;
+    for (const auto& l : links_)
+      if (l.to == i && l.connection->order == ExchangeOrder::Sequential) place(l.from);
+    state[i] = 2;
+    order_.push_back(i);
+  };
+  for (std::size_t i = 0; i < comps.size(); ++i) place(i);
 }
 
 Simulation::~Simulation() = default;
@@ -65,19 +90,86 @@ double Simulation::next_stop(double t) const {
 
 bool Simulation::due(double every) const {
   const TimeSpec& ts = fs_.time();
-  if (t_ >= ts.end - kEps * (ts.end - ts.start)) return true;  // everything is written at the end
+  if (t_ >= ts.end - end_tolerance()) return true;  // everything is written (and exchanged) at the end
   if (every <= 0) return false;
   const double k = (t_ - ts.start) / every;
   return std::abs(k - std::round(k)) < 1e-6;
 }
 
-void Simulation::exchange() {
+double Simulation::end_tolerance() const { return kEps * (fs_.time().end - fs_.time().start); }
+
+void Simulation::exchange(Link& link) {
   const auto t0 = Clock::now();
-  for (const auto& c : fs_.connections()) {
-    auto data = fs_.component(c.from_component).publish(c.from_port);
-    fs_.component(c.to_component).receive(c.to_port, std::move(data));
+  const Connection& c = *link.connection;
+  auto data = fs_.components()[link.from]->publish(c.from_port);
+  fs_.components()[link.to]->receive(c.to_port, std::move(data));
+  timing_[link.timing] += seconds_since(t0);
+}
+
+void Simulation::exchange_all() {
+  for (auto& l : links_) {
+    exchange(l);
+    l.exchanged = t_;
   }
-  timing_["exchange"] += seconds_since(t0);
+}
+
+void Simulation::advance(std::size_t i, double t) {
+  const auto t0 = Clock::now();
+  Component& c = *fs_.components()[i];
+  clocks_[i].advance_to(t, [&c](double from, double dt, long steps) { c.advance(from, dt, steps); });
+  timing_[c.name() + ": advance"] += seconds_since(t0);
+}
+
+void Simulation::advance_all(double T) {
+  const TimeSpec& ts = fs_.time();
+  const double tol = kTimeTolerance * ts.coupling;
+  // The coupling time of a connection at or after T (the end of the interval T lies in).
+  auto cover = [&](double every) {
+    const double k = std::ceil((T - ts.start) / every - kTimeTolerance);
+    return std::min(ts.end, ts.start + k * every);
+  };
+  for (std::size_t i : order_) {
+    double target = T;
+    for (const auto& l : links_)
+      if (l.from == i && l.connection->order == ExchangeOrder::Sequential && l.exchanged < cover(l.connection->every) - tol)
+        target = std::max(target, cover(l.connection->every));
+    advance(i, target);
+    for (auto& l : links_)
+      if (l.from == i && l.connection->order == ExchangeOrder::Sequential) {
+        const double tc = cover(l.connection->every);
+        if (l.exchanged < tc - tol) {
+          exchange(l);
+          l.exchanged = tc;
+        }
+      }
+  }
+}
+
+// An output whose interval is not a multiple of a component's step samples it up to one
+// step early; say so once, with what to change.
+void Simulation::warn_about_sampling() const {
+  const TimeSpec& ts = fs_.time();
+  std::set<std::pair<std::string, double>> said;
+  auto check = [&](const std::string& component, double every, const std::string& what) {
+    if (!(every > 0.0) || every >= ts.end - ts.start || said.count({component, every})) return;
+    const auto& comps = fs_.components();
+    for (std::size_t i = 0; i < comps.size(); ++i) {
+      if (comps[i]->name() != component || !std::isfinite(comps[i]->preferred_step())) continue;  // no dynamics
+      const double dt = clocks_[i].step_at(ts.start);
+      if (is_whole_multiple(every, dt)) return;
+      said.insert({component, every});
+      std::ostringstream os;
+      os << std::setprecision(6) << what << " every " << every << " s: '" << component << "' steps " << dt
+         << " s (its step fitted into time.coupling " << ts.coupling << " s), so it is sampled at its last step before "
+         << "each output time, up to " << dt << " s early; give it a time step that divides " << every << " s";
+      log::warning(os.str());
+    }
+  };
+  for (const auto& o : fs_.outputs()) {
+    if (o.type == OutputType::Probe) check(o.component, o.every, "probe " + o.component + "." + o.quantity);
+    if (o.type == OutputType::Vtk)
+      for (const auto& name : particle_components_) check(name, o.every, "the vtk output");
+  }
 }
 
 void Simulation::write_outputs(bool initial) {
@@ -173,7 +265,11 @@ void Simulation::run() {
     probes_ = std::make_unique<io::ProbeCsv>(resume ? io::ProbeCsv::resume(path, cols, t_) : io::ProbeCsv(path, cols));
   }
 
-  exchange();
+  warn_about_sampling();
+  // At the start, and again at a restart: a checkpoint is written right after the
+  // exchange at a coupling time, so repeating it hands over the same data (extensive
+  // data: nothing more) and the run continues bit for bit.
+  exchange_all();
   if (!restarting) {
     for (const auto& c : fs_.components()) c->initialize(t_);
     write_outputs(true);
@@ -181,21 +277,18 @@ void Simulation::run() {
 
   Progress progress(fs_.time().start, fs_.time().end, opt_.progress ? stderr : nullptr);
   const double end = fs_.time().end;
-  const double tol = kEps * (end - fs_.time().start);
+  const double tol = end_tolerance();
   try {
     while (t_ < end - tol) {
       const double t_next = next_stop(t_);
-      for (const auto& c : fs_.components()) {
-        const auto t0 = Clock::now();
-        const double h = c->preferred_step();
-        const double n = std::max(1.0, std::ceil((t_next - t_) / h - 1e-9));
-        const double dt = (t_next - t_) / n;
-        for (long k = 0; k < static_cast<long>(n); ++k) c->advance(t_ + static_cast<double>(k) * dt, dt);
-        timing_[c->name() + ": advance"] += seconds_since(t0);
-      }
+      advance_all(t_next);
       t_ = t_next;
-      ++steps_;
-      exchange();
+      for (auto& l : links_)
+        if (l.connection->order == ExchangeOrder::Parallel && due(l.connection->every)) {
+          exchange(l);
+          l.exchanged = t_;
+        }
+      if (due(fs_.time().coupling)) ++steps_;
       write_outputs(false);
       progress.update(t_, steps_);
     }
@@ -243,6 +336,15 @@ void Simulation::restore(const std::string& path) {
   if (t_ < fs_.time().start || t_ > fs_.time().end)
     throw InputError(where, "checkpoint time " + time_label(t_) + " s is outside the flowsheet's time span");
   steps_ = static_cast<long>(r.read_int("run/steps"));
+  for (std::size_t i = 0; i < clocks_.size(); ++i) {
+    try {
+      clocks_[i].reset(t_);
+    } catch (const std::invalid_argument&) {
+      throw InputError(where, "checkpoint time " + time_label(t_) + " s is not a coupling time of this flowsheet (time.coupling " +
+                                  time_label(fs_.time().coupling) + " s); restart with the coupling interval of the run that wrote it");
+    }
+  }
+  for (auto& l : links_) l.exchanged = t_;
   for (const auto& c : fs_.components()) {
     if (!r.has("components/" + c->name()))
       throw InputError(where, "checkpoint has no state for component '" + c->name() + "'");
@@ -252,14 +354,18 @@ void Simulation::restore(const std::string& path) {
 
 std::string Simulation::timing_table() const {
   double total = 0;
-  for (const auto& [_, s] : timing_) total += s;
+  int width = 36;
+  for (const auto& [stage, s] : timing_) {
+    total += s;
+    width = std::max(width, static_cast<int>(stage.size()) + 2);
+  }
   std::ostringstream os;
   os << "timing (wall seconds):\n";
-  os << "  " << std::left << std::setw(36) << "stage" << std::right << std::setw(12) << "seconds" << std::setw(9) << "%" << "\n";
+  os << "  " << std::left << std::setw(width) << "stage" << std::right << std::setw(12) << "seconds" << std::setw(9) << "%" << "\n";
   for (const auto& [stage, s] : timing_)
-    os << "  " << std::left << std::setw(36) << stage << std::right << std::fixed << std::setw(12) << std::setprecision(3)
+    os << "  " << std::left << std::setw(width) << stage << std::right << std::fixed << std::setw(12) << std::setprecision(3)
        << s << std::setw(8) << std::setprecision(1) << (total > 0 ? 100 * s / total : 0.0) << "%\n" << std::defaultfloat;
-  os << "  " << std::left << std::setw(36) << "total" << std::right << std::fixed << std::setw(12) << std::setprecision(3)
+  os << "  " << std::left << std::setw(width) << "total" << std::right << std::fixed << std::setw(12) << std::setprecision(3)
      << total << std::defaultfloat;
   return os.str();
 }

@@ -1,12 +1,18 @@
 // Runs a loaded flowsheet: the multi-rate scheduler, outputs, checkpoints and restart.
 //
-// Time is cut at "stops": every multiple of the coupling interval and of each output's
-// interval, and the end time. Stops are computed from the start time and integer
-// multiples (never by accumulating), so a run restarted from a checkpoint at a stop
-// takes exactly the same steps as the uninterrupted run and continues bit-for-bit.
-// Between stops each component advances with equal steps no longer than its preferred
-// step; at each stop port data are exchanged (connections in file order), then outputs
-// and checkpoints that are due are written.
+// What a run computes never depends on what it writes. Each component steps on its own
+// grid, its preferred step fitted into every coupling interval (step_clock.hpp). Port
+// data are exchanged at coupling times only: a connection every `every` (default
+// time.coupling), parallel (both sides advance over the interval, then exchange) or
+// sequential (the provider advances to the interval's end first and hands over, then the
+// receiver advances; components advance in that order). The scheduler also stops at
+// output times, where it only samples: each component is then at the last point of its
+// grid at or before the output time (exactly on it when the output interval is a
+// multiple of its step; the run log warns otherwise). Stops are integer multiples of the
+// intervals from the start time, never accumulated. Checkpoints fall on coupling times
+// (the loader checks it), right after the exchange, so a run restarted from one repeats
+// that exchange (extensive data: nothing new) and continues bit for bit. The run log
+// times every component's advance and every connection's exchange.
 //
 //   xdem run flowsheets/particle_heatup.yaml -o out/heatup [--restart out/heatup/checkpoint_300s.h5]
 #pragma once
@@ -18,6 +24,7 @@
 #include <vector>
 
 #include "flowsheet/flowsheet.hpp"
+#include "flowsheet/step_clock.hpp"
 
 namespace xdem::io {
 class SnapshotSeries;
@@ -42,7 +49,7 @@ class Simulation {
   void run();
 
   double time() const { return t_; }
-  long steps() const { return steps_; }
+  long steps() const { return steps_; }  // coupling intervals completed
   // The stop after t (exposed for tests).
   double next_stop(double t) const;
   // status "ok", or "failed: <message>" for the state at a failure (not restartable).
@@ -52,14 +59,30 @@ class Simulation {
   std::string timing_table() const;
 
  private:
-  void exchange();
+  // One connection and the coupling time it last exchanged at.
+  struct Link {
+    const Connection* connection = nullptr;
+    std::size_t from = 0, to = 0;  // component indices
+    double exchanged = 0.0;
+    std::string timing;  // its row in the timing table
+  };
+  void exchange(Link& link);
+  void exchange_all();
+  // Advances every component to stop T (sequential providers to their next coupling time).
+  void advance_all(double T);
+  void advance(std::size_t component, double t);
+  void warn_about_sampling() const;
   void write_outputs(bool initial);
   bool due(double every) const;
+  double end_tolerance() const;
 
   Flowsheet& fs_;
   RunOptions opt_;
   double t_ = 0.0;
   long steps_ = 0;
+  std::vector<StepClock> clocks_;   // per component, in flowsheet order
+  std::vector<std::size_t> order_;  // the order components advance in at a stop
+  std::vector<Link> links_;
   std::vector<std::string> particle_components_;
   std::map<std::string, std::unique_ptr<io::SnapshotSeries>> series_;  // per particle component
   std::unique_ptr<io::ProbeCsv> probes_;

@@ -184,6 +184,59 @@ TEST_CASE("a restarted run continues bit-for-bit", "[cli]") {
   fs::remove_all(restarted);
 }
 
+// The final state of every component, bit for bit, from the final checkpoint.
+std::map<std::string, std::vector<double>> component_states(const fs::path& checkpoint) {
+  std::map<std::string, std::vector<double>> all;
+  collect(xdem::io::CheckpointReader(checkpoint.string()), "components", all);
+  return all;
+}
+
+void check_identical(const std::map<std::string, std::vector<double>>& a, const std::map<std::string, std::vector<double>>& b) {
+  REQUIRE(a.size() == b.size());
+  REQUIRE_FALSE(a.empty());
+  for (const auto& [path, values] : a) {
+    INFO(path);
+    REQUIRE(b.count(path) == 1);
+    REQUIRE(values.size() == b.at(path).size());
+    CHECK(std::memcmp(values.data(), b.at(path).data(), values.size() * sizeof(double)) == 0);
+  }
+}
+
+// What a run computes does not depend on what it writes: the same flowsheet with no
+// outputs, with sparse outputs, and with dense outputs at times off the coupling grid
+// (and a vtk series) ends in the same state, bit for bit.
+TEST_CASE("the final state does not depend on the outputs", "[cli]") {
+  struct Case {
+    std::string flowsheet, common, final_checkpoint;
+    std::vector<std::string> settings;
+  };
+  const std::vector<Case> cases{
+      // particles in a uniform stream, heat and mass given back to it (sources)
+      {"flowsheets/ice_sphere_melting.yaml", " --set time.end=12s ", "checkpoint_12s.h5",
+       {"--set outputs.0.every=100s --set outputs.1.every=100s --set outputs.2.every=100s",
+        "--set outputs.0.every=3s --set outputs.1.every=4s",
+        "--set outputs.0.every=0.35s --set outputs.1.every=0.0123s --set outputs.2.every=6s"}},
+      // a DEM bed (the steps run fused between stops)
+      {"flowsheets/rotating_drum.yaml", " --set time.end=0.03s ", "checkpoint_0.03s.h5",
+       {"--set outputs.0.every=1s --set outputs.1.every=1s", "--set outputs.0.every=0.01s --set outputs.1.every=0.005s",
+        "--set outputs.0.every=0.00123s --set outputs.1.every=0.0007s"}},
+  };
+  for (const auto& c : cases) {
+    INFO(c.flowsheet);
+    std::vector<std::map<std::string, std::vector<double>>> states;
+    for (std::size_t k = 0; k < c.settings.size(); ++k) {
+      const fs::path out = scratch("outputs_" + std::to_string(k));
+      const Result r = run_xdem("run " + kSource + "/" + c.flowsheet + " -q" + c.common + c.settings[k] + " -o '" + out.string() + "'");
+      INFO(c.settings[k] << "\n" << r.output);
+      REQUIRE(r.status == 0);
+      states.push_back(component_states(out / c.final_checkpoint));
+      fs::remove_all(out);
+    }
+    check_identical(states[0], states[1]);
+    check_identical(states[0], states[2]);
+  }
+}
+
 TEST_CASE("a fresh run replaces an earlier run's results in its folder, and nothing else", "[cli]") {
   const std::string flowsheet = kSource + "/flowsheets/particle_heatup.yaml";
   const fs::path out = scratch("rerun");

@@ -10,6 +10,7 @@
 #include "flowsheet/component.hpp"
 #include "flowsheet/flowsheet.hpp"
 #include "flowsheet/simulation.hpp"
+#include "flowsheet/step_clock.hpp"
 #include "io/checkpoint.hpp"
 
 using namespace xdem;
@@ -18,48 +19,68 @@ namespace fs = std::filesystem;
 
 namespace {
 
+// Carries the provider's x as its "temperature".
 struct TestSurroundings final : SurroundingsData {
-  FluidSample at(const std::array<double, 3>&) const override { return {}; }
+  double x = 0.0;
+  FluidSample at(const std::array<double, 3>&) const override {
+    FluidSample s;
+    s.temperature = x;
+    return s;
+  }
   const thermo::Fluid& fluid() const override { throw std::logic_error("no fluid in tests"); }
 };
 
-// Integrates dx/dt = rate with its own step; counts its steps; fails past `fail_after`.
+// Integrates dx/dt = rate with its own step; counts its steps; fails past `fail_after`;
+// publishes x and integrates what it receives (y = integral of the received x dt).
 class Counter final : public Component {
  public:
   Counter(const Parameters& p, const BuildContext& ctx)
       : Component(ctx.name), step_(p.quantity("step")), rate_(p.quantity("rate")),
         fail_after_(p.has("fail_after") ? p.quantity("fail_after") : std::numeric_limits<double>::infinity()) {}
   std::shared_ptr<const PortData> publish(const std::string& port) override {
-    if (port == "out") return std::make_shared<TestSurroundings>();
+    if (port == "out") {
+      auto d = std::make_shared<TestSurroundings>();
+      d->x = x_;
+      return d;
+    }
     return Component::publish(port);
   }
-  void receive(const std::string&, std::shared_ptr<const PortData> d) override { received_ += d != nullptr; }
+  void receive(const std::string&, std::shared_ptr<const PortData> d) override {
+    received_ += d != nullptr;
+    if (const auto* s = dynamic_cast<const TestSurroundings*>(d.get())) seen_ = s->x;
+  }
   double preferred_step() const override { return step_; }
-  void advance(double t, double dt) override {
-    if (t + dt > fail_after_)
-      throw SimulationError(name(), "x", "cell 3", t, "test failure");
-    x_ += rate_ * dt;
-    ++steps_;
+  void advance(double t0, double dt, long n) override {
+    for (long k = 0; k < n; ++k) {
+      const double t = t0 + static_cast<double>(k) * dt;
+      if (t + dt > fail_after_) throw SimulationError(name(), "x", "cell 3", t, "test failure");
+      x_ += rate_ * dt;
+      y_ += seen_ * dt;
+      ++steps_;
+    }
   }
   double probe(const std::string& q) const override {
     if (q == "x") return x_;
     if (q == "steps") return static_cast<double>(steps_);
+    if (q == "y") return y_;
     return Component::probe(q);
   }
   void save(io::CheckpointWriter& out, const std::string& g) const override {
-    out.write(g + "/state", std::vector<double>{x_, static_cast<double>(steps_)});
+    out.write(g + "/state", std::vector<double>{x_, static_cast<double>(steps_), y_, seen_});
   }
   void restore(const io::CheckpointReader& in, const std::string& g) override {
     const auto v = in.read_doubles(g + "/state");
     x_ = v.at(0);
     steps_ = static_cast<long>(v.at(1));
+    y_ = v.at(2);
+    seen_ = v.at(3);
   }
   long steps() const { return steps_; }
   int received() const { return received_; }
 
  private:
   double step_, rate_, fail_after_;
-  double x_ = 0;
+  double x_ = 0, y_ = 0, seen_ = 0;
   long steps_ = 0;
   int received_ = 0;
 };
@@ -73,15 +94,18 @@ void register_test_components() {
   s->quantity("rate", "1/s", "dx/dt").defaults("1");
   s->quantity("fail_after", "s", "throw a SimulationError after this time");
   auto make = [](const Parameters& p, const BuildContext& c) { return std::make_unique<Counter>(p, c); };
-  const std::vector<ProbeQuantity> probes{{"x", "1", "integral"}, {"steps", "1", "steps taken"}};
+  const std::vector<ProbeQuantity> probes{{"x", "1", "integral"}, {"steps", "1", "steps taken"}, {"y", "1", "integral of what it received"}};
   component_registry().add("test/provider", "test", s, make,
                            ComponentInfo{{{"out", PortKind::Surroundings, Direction::Out, false, {{"temperature", "K", false}}, ""},
                                           {"heat_out", PortKind::Sources, Direction::Out, false, {{"heat", "J", true}}, ""}},
                                          probes});
   component_registry().add("test/consumer", "test", s, make,
                            ComponentInfo{{{"in", PortKind::Surroundings, Direction::In, true, {{"temperature", "K", false}}, ""},
+                                          {"out", PortKind::Surroundings, Direction::Out, false, {{"temperature", "K", false}}, ""},
                                           {"bad_in", PortKind::Surroundings, Direction::In, false, {{"temperature", "s", false}}, ""}},
                                          probes});
+  component_registry().add("test/heat_sink", "test", s, make,
+                           ComponentInfo{{{"heat_in", PortKind::Sources, Direction::In, false, {{"heat", "J", true}}, ""}}, probes});
   component_registry().add("test/sink", "test", s, make,
                            ComponentInfo{{{"heat_in", PortKind::Sources, Direction::In, false, {{"mass", "kg", true}}, ""}}, probes});
 }
@@ -187,4 +211,158 @@ connections:
   fs::remove(bad_dim);
   fs::remove(lost);
   fs::remove(twice);
+}
+
+namespace {
+// Runs a flowsheet in a scratch folder; returns the folder (removed by the caller).
+fs::path run_flowsheet(Flowsheet& f, const std::string& name) {
+  const fs::path out = fs::temp_directory_path() / ("xdem_fs_" + name + "_" + std::to_string(::getpid()));
+  Simulation sim(f, RunOptions{out.string(), "", 1, false});
+  sim.run();
+  return out;
+}
+}  // namespace
+
+TEST_CASE("outputs sample the state: they neither exchange data nor change the steps", "[flowsheet]") {
+  register_test_components();
+  for (const std::string outputs : {"", "outputs:\n  - {type: probe, quantities: [a.x, b.y], every: 0.3 s}\n  - {type: checkpoint, every: 1 s}\n"}) {
+    INFO(outputs);
+    auto path = write_flowsheet("sampling", std::string(kBase) + outputs);
+    auto f = Flowsheet::load(path.string());
+    const fs::path out = run_flowsheet(f, "sampling");
+    const auto& a = static_cast<const Counter&>(f.component("a"));
+    const auto& b = static_cast<const Counter&>(f.component("b"));
+    CHECK(a.steps() == 8);
+    CHECK(b.steps() == 20);
+    CHECK(b.received() == 3);  // t = 0, 1, 2 s only
+    // parallel: b integrates a's x of the interval's start: 0 over [0, 1], 1 over [1, 2]
+    CHECK(b.probe("y") == Approx(1.0).epsilon(1e-12));
+    fs::remove_all(out);
+    fs::remove(path);
+  }
+}
+
+TEST_CASE("a sequential connection hands over the provider's state at the interval's end", "[flowsheet]") {
+  register_test_components();
+  // b is listed first: the sequential connection makes a advance first all the same.
+  const char* text = R"(flowsheet: test
+time: {end: 2 s, coupling: 1 s}
+components:
+  b: {type: test/consumer, step: 0.1 s}
+  a: {type: test/provider, step: 0.25 s}
+connections:
+  - {from: a.out, to: b.in, order: sequential}
+)";
+  for (const std::string outputs : {"", "outputs:\n  - {type: probe, quantities: [a.x, b.y], every: 0.3 s}\n"}) {
+    INFO(outputs);
+    auto path = write_flowsheet("sequential", text + outputs);
+    auto f = Flowsheet::load(path.string());
+    const fs::path out = run_flowsheet(f, "sequential");
+    const auto& b = static_cast<const Counter&>(f.component("b"));
+    CHECK(b.steps() == 20);
+    // Gauss-Seidel: a's x at the end of each interval: 1 over [0, 1], 2 over [1, 2]
+    CHECK(b.probe("y") == Approx(3.0).epsilon(1e-12));
+    CHECK(b.received() == 3);  // at the start, then once per interval
+    // the run log times the connection
+    std::ifstream log(out / "run.log");
+    const std::string text_log((std::istreambuf_iterator<char>(log)), std::istreambuf_iterator<char>());
+    CHECK(text_log.find("exchange a.out -> b.in") != std::string::npos);
+    fs::remove_all(out);
+    fs::remove(path);
+  }
+}
+
+TEST_CASE("a connection exchanges at its own interval, a multiple of time.coupling", "[flowsheet]") {
+  register_test_components();
+  const std::string head = R"(flowsheet: test
+time: {end: 4 s, coupling: 1 s}
+components:
+  a: {type: test/provider, step: 0.25 s}
+  b: {type: test/consumer, step: 0.1 s}
+connections:
+)";
+  auto path = write_flowsheet("every", head + "  - {from: a.out, to: b.in, every: 2 s}\n");
+  auto f = Flowsheet::load(path.string());
+  const fs::path out = run_flowsheet(f, "every");
+  const auto& b = static_cast<const Counter&>(f.component("b"));
+  CHECK(b.received() == 3);  // t = 0, 2, 4 s
+  CHECK(b.probe("y") == Approx(0.0 * 2 + 2.0 * 2).epsilon(1e-12));
+  fs::remove_all(out);
+  auto bad = write_flowsheet("every_bad", head + "  - {from: a.out, to: b.in, every: 1.5 s}\n");
+  CHECK_THROWS_WITH(Flowsheet::load(bad.string()), Catch::Contains("every_bad.yaml:7:") &&
+                                                       Catch::Contains("must be a whole multiple of time.coupling"));
+  auto ckpt = write_flowsheet("every_ckpt", head + "  - {from: a.out, to: b.in, every: 2 s}\noutputs:\n  - {type: checkpoint, every: 1 s}\n");
+  CHECK_THROWS_WITH(Flowsheet::load(ckpt.string()), Catch::Contains("every_ckpt.yaml:9:") &&
+                                                        Catch::Contains("checkpoints are written at coupling times") &&
+                                                        Catch::Contains("a.out -> b.in"));
+  fs::remove(path);
+  fs::remove(bad);
+  fs::remove(ckpt);
+}
+
+TEST_CASE("an extensive port feeds one receiver; sequential connections form no cycle", "[flowsheet]") {
+  register_test_components();
+  auto fan = write_flowsheet("fan_out", R"(flowsheet: test
+time: {end: 2 s}
+components:
+  a: {type: test/provider}
+  s: {type: test/heat_sink}
+  t: {type: test/heat_sink}
+connections:
+  - {from: a.heat_out, to: s.heat_in}
+  - {from: a.heat_out, to: t.heat_in}
+)");
+  CHECK_THROWS_WITH(Flowsheet::load(fan.string()),
+                    Catch::Contains("fan_out.yaml:9:") && Catch::Contains("hands over extensive quantities (heat)") &&
+                        Catch::Contains("already feeds the connection at") && Catch::Contains("fan_out.yaml:8:"));
+  auto cycle = write_flowsheet("cycle", R"(flowsheet: test
+time: {end: 2 s}
+components:
+  a: {type: test/consumer}
+  b: {type: test/consumer}
+connections:
+  - {from: a.out, to: b.in, order: sequential}
+  - {from: b.out, to: a.in, order: sequential}
+)");
+  CHECK_THROWS_WITH(Flowsheet::load(cycle.string()),
+                    Catch::Contains("sequential connections form a cycle (a.out -> b.in, b.out -> a.in)"));
+  fs::remove(fan);
+  fs::remove(cycle);
+}
+
+TEST_CASE("step clock: a component's grid holds every coupling time and nothing else", "[flowsheet]") {
+  CHECK(round_step_down(0.39) == 0.2);
+  CHECK(round_step_down(1e-5) == 1e-5);
+  CHECK(round_step_down(0.999e-5) == 5e-6);
+  CHECK(round_step_down(7.0) == 5.0);
+  CHECK(round_step_down(2.5e-3) == 2e-3);
+  // coupling 0.3 s over 1 s: intervals 0.3, 0.3, 0.3, 0.1 s; preferred step 0.1 s
+  using Step = std::tuple<double, double, long>;
+  auto record = [](std::vector<Step>& v) { return [&v](double t, double dt, long n) { v.emplace_back(t, dt, n); }; };
+  std::vector<Step> once, stops;
+  StepClock direct(0, 1, 0.3, 0.1), stopped(0, 1, 0.3, 0.1);
+  direct.advance_to(1.0, record(once));
+  for (double t : {0.25, 0.3, 0.45, 0.95, 1.0}) stopped.advance_to(t, record(stops));
+  CHECK(direct.time() == 1.0);
+  CHECK(stopped.time() == 1.0);
+  long steps = 0;
+  for (const auto& [t, dt, n] : once) steps += n;
+  CHECK(steps == 10);
+  // the same steps (start, size) however the stops fall
+  std::vector<std::pair<double, double>> a, b;
+  for (const auto& [t, dt, n] : once)
+    for (long k = 0; k < n; ++k) a.emplace_back(t + static_cast<double>(k) * dt, dt);
+  for (const auto& [t, dt, n] : stops)
+    for (long k = 0; k < n; ++k) b.emplace_back(t + static_cast<double>(k) * dt, dt);
+  CHECK(a == b);
+  // a stop between grid points leaves the clock at the last point before it
+  StepClock c(0, 1, 0.3, 0.1);
+  c.advance_to(0.25, [](double, double, long) {});
+  CHECK(c.time() == Approx(0.2).margin(1e-15));
+  CHECK_NOTHROW(c.reset(0.6));
+  CHECK(c.time() == Approx(0.6).margin(1e-15));
+  CHECK_THROWS(c.reset(0.5));
+  // a step that divides the interval is used as given
+  StepClock exact(0, 0.4, 0.002, 1e-5);
+  CHECK(exact.step_at(0.0) == 1e-5);
 }

@@ -69,7 +69,7 @@ class UniformStream final : public Component {
   }
 
   double preferred_step() const override { return std::numeric_limits<double>::infinity(); }
-  void advance(double, double) override {}
+  void advance(double, double, long) override {}
 
   double probe(const std::string& q) const override {
     if (q == "heat_received") return heat_received_;

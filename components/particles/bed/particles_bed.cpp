@@ -14,6 +14,7 @@
 #include "dem/system.hpp"
 #include "dem/thermal.hpp"
 #include "flowsheet/component.hpp"
+#include "flowsheet/step_clock.hpp"
 #include "io/checkpoint.hpp"
 #include "io/particle_vtk_writer.hpp"
 #include "particle/heat_conduction.hpp"
@@ -180,7 +181,7 @@ std::shared_ptr<Schema> bed_schema() {
   box->vector("max", "m", "upper corner").required().size(3);
 
   auto s = std::make_shared<Schema>();
-  s->quantity("time_step", "s", "DEM time step (default: 10 % of the Rayleigh time; linear: 1/50 of the contact time)")
+  s->quantity("time_step", "s", "DEM time step (default: 10 % of the Rayleigh time, linear: 1/50 of the contact time, rounded down to 1, 2 or 5 x 10^k)")
       .positive();
   s->vector("gravity", "m/s2", "gravitational acceleration").defaults("[0, 0, -9.81]").size(3);
   s->map("domain", "particles outside this box are removed and reported").with(box);
@@ -353,20 +354,15 @@ class ParticleBed final : public Component {
               "; " + system_->time_step_report().message);
   }
 
-  double preferred_step() const override {
-    // The bed sub-steps internally with its own DEM step between the scheduler's stops,
-    // so that one advance() covers the whole interval (and the half kicks fuse).
-    return std::numeric_limits<double>::infinity();
-  }
+  double preferred_step() const override { return nominal_step_; }
 
-  void advance(double, double dt) override {
-    const double h = nominal_step_;
-    const double n = std::max(1.0, std::ceil(dt / h - 1e-9));
-    const double sub = dt / n;
+  void advance(double, double sub, long steps) override {
+    // The scheduler fits the nominal step into each coupling interval; the DEM runs the
+    // steps in one go, so that the half kicks fuse.
     if (sub != system_->time_step()) system_->set_time_step(sub);
     // Temperatures and inflows are updated every so many DEM steps, counted from the
     // start, so a restarted run updates them at the same steps.
-    for (long left = static_cast<long>(n); left > 0;) {
+    for (long left = steps; left > 0;) {
       const long step = system_->step_count();
       long chunk = left;
       if (thermal_) chunk = std::min(chunk, thermal_every_ - step % thermal_every_);
@@ -815,8 +811,9 @@ class ParticleBed final : public Component {
     if (!p.given("time_step")) {
       const bool linear = system_->contact_model().settings().normal == dem::NormalModel::Linear;
       // Hertz: 10 % of the Rayleigh time; linear: 1/50 of the contact time pi sqrt(m*/k).
+      // Rounded down to 1, 2 or 5 x 10^k, so that the usual output times are on its grid.
       const double dt = linear ? system_->time_step() / rep.fraction * (std::numbers::pi / 2) / 50 : 0.1 * rep.rayleigh_time;
-      system_->set_time_step(dt);
+      system_->set_time_step(round_step_down(dt));
       rep = system_->time_step_report();
     }
     nominal_step_ = system_->time_step();

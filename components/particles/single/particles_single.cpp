@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "flowsheet/component.hpp"
+#include "flowsheet/step_clock.hpp"
 #include "io/checkpoint.hpp"
 #include "io/particle_vtk_writer.hpp"
 #include "particle/heat_conduction.hpp"
@@ -86,10 +87,11 @@ class SingleParticles final : public Component {
       mat->conductivity_curve().evaluate(T, n, k);
       for (const auto& proc : *procs) proc->adjust_properties(T, n, rho_cp, k);
     });
-    // Default step: a quarter of the diffusion time of one cell at the initial state.
+    // Default step: a quarter of the diffusion time of one cell at the initial state,
+    // rounded down to 1, 2 or 5 x 10^k so that the usual output times are on its grid.
     const double dr = diameter_ / 2 / static_cast<double>(batch_.cells());
     const double a = mat->conductivity(T0) / (mat->density(T0) * mat->cp(T0));
-    step_ = p.has("time_step") ? p.quantity("time_step") : 0.25 * dr * dr / a;
+    step_ = p.has("time_step") ? p.quantity("time_step") : round_step_down(0.25 * dr * dr / a);
     energy_start_ = enthalpy_content();
   }
 
@@ -116,7 +118,11 @@ class SingleParticles final : public Component {
 
   double preferred_step() const override { return step_; }
 
-  void advance(double t, double dt) override {
+  void advance(double t, double dt, long steps) override {
+    for (long k = 0; k < steps; ++k) step(t + static_cast<double>(k) * dt, dt);
+  }
+
+  void step(double t, double dt) {
     set_boundary();
     if (!processes_.empty()) {
       std::fill(batch_.heat_source().begin(), batch_.heat_source().end(), 0.0);
@@ -353,7 +359,7 @@ void register_particles_single() {
   s->quantity("emissivity", "1", "surface emissivity for radiation to the surroundings (default: the material's)")
       .min(0.0)
       .max(1.0);
-  s->quantity("time_step", "s", "interior time step (default: 1/4 of the diffusion time of one cell)").positive();
+  s->quantity("time_step", "s", "interior time step (default: 1/4 of the diffusion time of one cell, rounded down to 1, 2 or 5 x 10^k)").positive();
   s->list("processes", "what happens inside the particles: [{type: melting/enthalpy, ...}] (xdem components lists them)");
 
   std::vector<PortSpec> ports{

@@ -172,7 +172,11 @@ class PackedBed final : public Component {
 
   double preferred_step() const override { return step_; }
 
-  void advance(double t, double dt) override {
+  void advance(double t, double dt, long steps) override {
+    for (long k = 0; k < steps; ++k) step(t + static_cast<double>(k) * dt, dt);
+  }
+
+  void step(double t, double dt) {
     current_dt_ = dt;
     update_boundary();
     std::fill(heat_.heat_source().begin(), heat_.heat_source().end(), 0.0);
