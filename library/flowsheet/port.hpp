@@ -3,18 +3,28 @@
 // every connection against these declarations before anything runs. At each coupling
 // time the scheduler asks the providing side to publish() a PortData and hands it to
 // the consuming side's receive(); a DEM bed, a CFD zone or a uniform stream can thus
-// replace one another behind the same port.
+// replace one another behind the same port. The data are batched: `surroundings`
+// answers many positions in one call and carries the gas composition; `sources` carries
+// each particle's contribution with its position (a CFD zone deposits it cell by cell,
+// a uniform stream sums it: the totals are the sums); `particles` is a copy of the
+// positions, velocities, radii and ids at the exchange, with a slot the receiver fills
+// with external forces (drag) that the particles' owner applies until the next exchange.
 //
 //   connections:
 //     - {from: gas.fluid, to: wood.surroundings}      # surroundings: fluid state seen by particles
 //     - {from: wood.sources, to: gas.sources}         # sources: heat/mass given back (extensive)
+//     - {from: bed.particles, to: zone.particles}     # particles: where they are, forces back
 #pragma once
 
 #include <array>
+#include <cstdint>
+#include <span>
 #include <map>
 #include <memory>
 #include <string>
 #include <vector>
+
+#include "core/particle_amounts.hpp"
 
 namespace xdem::thermo {
 class Fluid;
@@ -61,20 +71,47 @@ struct FluidSample {
   double radiation_temperature = 0.0;  // K, of the enclosure the particle sees
 };
 
+using Position = std::array<double, 3>;
+
 // `surroundings` port: the fluid state as a function of position.
 struct SurroundingsData : PortData {
   PortKind kind() const override { return PortKind::Surroundings; }
-  virtual FluidSample at(const std::array<double, 3>& position) const = 0;
+  virtual FluidSample at(const Position& position) const = 0;
+  // The state at many positions in one call: out[i] at positions[i]; with species(), the
+  // mole fractions around position i at mole_fractions[i * species().size() + s] (when
+  // mole_fractions is not empty). The default asks at() and the composition() of the
+  // whole fluid.
+  virtual void sample(std::span<const Position> positions, std::span<FluidSample> out,
+                      std::span<double> mole_fractions = {}) const;
+  // The gas species whose mole fractions sample() gives (empty for a liquid), and the
+  // composition of a fluid the same everywhere.
+  virtual const std::vector<std::string>& species() const;
+  virtual std::vector<double> composition() const { return {}; }
   // Properties at another temperature (film or surface temperature for correlations).
   virtual const thermo::Fluid& fluid() const = 0;
 };
 
-// `sources` port: what particles gave back since the last exchange, extensive.
-struct SourcesData : PortData {
+// `sources` port: what particles gave back since the last exchange, extensive, per
+// particle and where it was at the exchange.
+// heat [J] and mass per species [kg] per particle, into the fluid (ParticleAmounts, with
+// its totals), with each particle's position and momentum.
+struct SourcesData : PortData, ParticleAmounts {
   PortKind kind() const override { return PortKind::Sources; }
-  double heat = 0.0;                          // J, into the fluid
-  std::map<std::string, double> mass;         // kg per species, into the fluid
-  std::array<double, 3> momentum{0.0, 0.0, 0.0};  // N s, into the fluid
+  std::vector<Position> positions;              // m, of each particle at the exchange
+  std::vector<std::array<double, 3>> momentum;  // N s per particle, into the fluid (empty: none)
+  std::array<double, 3> total_momentum() const;
+};
+
+// `particles` port: the particle set at the exchange, and a slot for external forces.
+struct ParticlesData : PortData {
+  PortKind kind() const override { return PortKind::Particles; }
+  std::vector<Position> positions;                // m
+  std::vector<std::array<double, 3>> velocities;  // m/s
+  std::vector<double> radii;                      // m
+  std::vector<std::int64_t> ids;
+  // N per particle (same order), held until the next exchange: the receiver writes it,
+  // the owner applies it. Shared so that the owner sees what the receiver wrote.
+  std::shared_ptr<std::vector<std::array<double, 3>>> external_force;
 };
 
 // `stream` port: a 0D gas flow between reactors, inlets and outlets, extensive in its

@@ -22,6 +22,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace xdem::io {
@@ -83,6 +84,9 @@ class CheckpointReader {
   double read_scalar(const std::string& name) const;
   std::int64_t read_int(const std::string& name) const;
   std::string read_string(const std::string& name) const;  // fixed or variable length
+  // Every float vector under a group, recursively, by its path relative to the group
+  // ("heat", "state/drying/thermal/moisture"): the named state of a component part.
+  std::vector<std::pair<std::string, std::vector<double>>> read_doubles_under(const std::string& group) const;
 
   const std::string& path() const { return path_; }
 

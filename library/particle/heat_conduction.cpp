@@ -1,4 +1,5 @@
 #include "particle/heat_conduction.hpp"
+#include "particle/interior_state.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -165,36 +166,45 @@ HeatConductionBatch::HeatConductionBatch(Shape shape, std::size_t cells, std::si
   if (!(options_.picard_tolerance > 0.0)) throw std::invalid_argument("HeatConductionBatch: picard_tolerance must be > 0");
   if (options_.max_picard_iterations < 2)
     throw std::invalid_argument("HeatConductionBatch: max_picard_iterations must be >= 2");
-  const std::size_t np = particles, nc = particles * cells;
-  R_.assign(np, 1e-3);
-  alpha_.assign(np, 0.0);
-  T_inf_.assign(np, 300.0);
-  eps_.assign(np, 0.0);
-  T_rad_.assign(np, 300.0);
-  q_extra_.assign(np, 0.0);
-  Ts_.assign(np, 300.0);
-  T_centre_.assign(np, 300.0);
-  T_mean_.assign(np, 300.0);
-  heat_surface_.assign(np, 0.0);
-  heat_source_.assign(np, 0.0);
-  T_.assign(nc, 300.0);
-  Q_.assign(nc, 0.0);
-  rho_cp_.assign(nc, 1e6);
-  k_.assign(nc, 1.0);
-  rho_cp_old_.assign(nc, 0.0);
-  rho_cp_mid_.assign(nc, 0.0);
-  flux_old_.assign(nc, 0.0);
-  T_base_.assign(nc, 0.0);
-  delta_.assign(nc, 0.0);
-  increment1_.assign(nc, 0.0);
-  c_.assign(nc, 0.0);
-  d_.assign(nc, 0.0);
-  T_iterate_.assign(nc, 0.0);
-  Ts_guess_.assign(np, 300.0);
-  rate_old_.assign(np, 0.0);
-  rate_new_.assign(np, 0.0);
-  bad_.assign(np, 0);
+  count_ = 0;
+  append(particles);
   shrink_work_.assign(5 * cells + 2, 0.0);
+}
+
+namespace {
+// The initial state of a particle (constructor, append()): R = 1 mm, 300 K, adiabatic.
+constexpr double kParticleInitial[] = {1e-3, 0.0, 300.0, 0.0, 300.0, 0.0, 300.0, 300.0, 300.0, 0.0, 0.0, 300.0, 0.0, 0.0};
+constexpr double kCellInitial[] = {300.0, 0.0, 1e6, 1.0};
+}  // namespace
+
+// In the order of kParticleInitial and kCellInitial.
+std::vector<std::vector<double>*> HeatConductionBatch::particle_arrays() {
+  return {&R_, &alpha_, &T_inf_, &eps_, &T_rad_, &q_extra_, &Ts_, &T_centre_, &T_mean_, &heat_surface_, &heat_source_,
+          &Ts_guess_, &rate_old_, &rate_new_};
+}
+std::vector<std::vector<double>*> HeatConductionBatch::cell_arrays() { return {&T_, &Q_, &rho_cp_, &k_}; }
+
+void HeatConductionBatch::resize_work() {
+  const std::size_t nc = count_ * cells_;
+  for (auto* v : {&rho_cp_old_, &rho_cp_mid_, &flux_old_, &T_base_, &delta_, &increment1_, &c_, &d_, &T_iterate_})
+    v->assign(nc, 0.0);
+  bad_.assign(count_, 0);
+}
+
+void HeatConductionBatch::append(std::size_t count) {
+  const auto per_particle = particle_arrays();
+  for (std::size_t a = 0; a < per_particle.size(); ++a) per_particle[a]->resize(count_ + count, kParticleInitial[a]);
+  const auto per_cell = cell_arrays();
+  for (std::size_t a = 0; a < per_cell.size(); ++a) per_cell[a]->resize((count_ + count) * cells_, kCellInitial[a]);
+  count_ += count;
+  resize_work();
+}
+
+void HeatConductionBatch::select(std::span<const std::size_t> order) {
+  for (auto* v : particle_arrays()) *v = select_blocks(*v, 1, order);
+  for (auto* v : cell_arrays()) *v = select_blocks(*v, cells_, order);
+  count_ = order.size();
+  resize_work();
 }
 
 void HeatConductionBatch::set_radius(double R) { std::fill(R_.begin(), R_.end(), R); }
@@ -550,16 +560,22 @@ std::vector<double> HeatConductionBatch::save_state() const {
 }
 
 void HeatConductionBatch::restore_state(const std::vector<double>& s) {
-  const std::size_t expected = kStateHeader + 11 * count_ + 4 * count_ * cells_;
   if (s.size() < kStateHeader || s[0] != kStateMagic || s[1] != kStateVersion)
     throw std::invalid_argument("HeatConductionBatch::restore_state: not a heat-conduction state (or another version)");
-  if (s[2] != static_cast<double>(n_) || s[3] != static_cast<double>(cells_) || s[4] != static_cast<double>(count_) ||
-      s.size() != expected) {
+  const auto saved_count = static_cast<std::size_t>(s[4]);
+  const std::size_t expected = kStateHeader + 11 * saved_count + 4 * saved_count * cells_;
+  if (s[2] != static_cast<double>(n_) || s[3] != static_cast<double>(cells_) || s.size() != expected) {
     std::ostringstream msg;
     msg << "HeatConductionBatch::restore_state: state of a " << shape_name(static_cast<Shape>(static_cast<int>(s[2])))
         << " batch with " << s[4] << " particles x " << s[3] << " cells does not fit this " << shape_name(shape())
         << " batch with " << count_ << " particles x " << cells_ << " cells";
     throw std::invalid_argument(msg.str());
+  }
+  if (saved_count > count_) append(saved_count - count_);
+  if (saved_count < count_) {
+    std::vector<std::size_t> first(saved_count);
+    for (std::size_t i = 0; i < saved_count; ++i) first[i] = i;
+    select(first);
   }
   time_ = s[5];
   auto it = s.begin() + static_cast<std::ptrdiff_t>(kStateHeader);

@@ -195,11 +195,20 @@ class HeatConductionBatch {
   // Uses one work buffer of the batch: not to be called for two particles concurrently.
   double shrink(std::size_t particle, double new_radius);
 
+  // --- Particles in and out (DEM inflow, outflow, re-sorting). ------------------------------
+  // Adds `count` particles at the end in the constructor's initial state (R = 1 mm,
+  // T = 300 K, ...); the caller sets them up, then calls update_outputs().
+  void append(std::size_t count);
+  // Keeps the particles `order` lists, in that order (new particle i is old order[i]),
+  // with everything they carry: a permutation re-sorts, a shorter list removes the others.
+  void select(std::span<const std::size_t> order);
+
   // --- Checkpoints. ----------------------------------------------------------------------
   // The full state (time, radii, temperatures, surface temperatures, boundary data,
   // sources, properties, last outputs) as a flat vector; restore_state() of it continues
   // the run bit for bit. Throws std::invalid_argument when the vector was written by a
-  // batch of another shape, cell count or particle count.
+  // batch of another shape or cell count; a state of another particle count is taken
+  // after resizing the batch to it (particles came or went since the batch was built).
   std::vector<double> save_state() const;
   void restore_state(const std::vector<double>& state);
 
@@ -215,6 +224,10 @@ class HeatConductionBatch {
   int run_stage(const Stage& stage);
   double solve_surface(std::size_t p, double T_last, double k_last) const;
   void compute_centre_and_mean(std::size_t p);
+  void resize_work();  // work arrays to the particle count
+  // The arrays a particle carries (per particle, then per cell), for append and select.
+  std::vector<std::vector<double>*> particle_arrays();
+  std::vector<std::vector<double>*> cell_arrays();
 
   RadialGrid grid_;
   std::size_t cells_, count_;

@@ -22,7 +22,9 @@
 #include <vector>
 
 #include "core/registry.hpp"
+#include "core/particle_amounts.hpp"
 #include "particle/heat_conduction.hpp"
+#include "particle/interior_state.hpp"
 
 namespace xdem::thermo {
 class CondensedPhase;
@@ -39,18 +41,21 @@ struct ParticleEnvironment {
   std::vector<double> pressure;     // Pa
   std::vector<double> speed;        // m/s, of the fluid relative to the particle
   std::vector<double> alpha;        // W/(m2 K), the heat transfer coefficient in use
+  std::vector<double> radiation_temperature;  // K, of the enclosure the surface radiates to
   const thermo::Fluid* fluid = nullptr;  // properties at other temperatures
+  // The gas composition around each particle: mole fractions of `species` (empty for a
+  // liquid), particle p's at [p * species.size(), (p + 1) * species.size()).
+  std::vector<std::string> species;
+  std::vector<double> mole_fraction;
+  void resize(std::size_t particles);
+  // Mole fraction of a species around particle p (0 when the surroundings have none).
+  double mole_fraction_of(std::size_t particle, const std::string& name) const;
 };
 
-// What processes hand to the surroundings since the last exchange (extensive, per batch).
-struct ReleasedSources {
-  std::map<std::string, double> mass;  // kg per species (e.g. "H2O(l)", "H2O")
-  double heat = 0.0;                   // J of enthalpy carried out with that mass (and any other heat released to the fluid)
-  void clear() {
-    mass.clear();
-    heat = 0.0;
-  }
-};
+// What the processes of a batch hand to the surroundings in one step, per particle, so
+// that a fluid zone can deposit each particle's share where the particle is: the heat is
+// the enthalpy carried out with the mass (and any other heat released to the fluid).
+using ReleasedSources = ParticleAmounts;
 
 struct ProcessContext {
   HeatConductionBatch& heat;
@@ -89,6 +94,16 @@ class Process {
 
   // End-of-run balance lines.
   virtual std::vector<std::string> summary() const { return {}; }
+
+  // True when all its per-particle state lives in the host's InteriorState (declared
+  // through ProcessBuildContext::state), so that particles can come, go and be re-sorted.
+  virtual bool follows_particles() const { return false; }
+  // Its registered name, for messages ("drying/thermal"); set by the host that built it.
+  const std::string& type() const { return type_; }
+  void set_type(std::string type) { type_ = std::move(type); }
+
+ private:
+  std::string type_;
 };
 
 // Resources a process may read while being built.
@@ -101,6 +116,7 @@ struct ProcessBuildContext {
   const thermo::SpeciesDatabase* species = nullptr;
   const thermo::CondensedPhaseDatabase* condensed = nullptr;
   HeatConductionBatch* heat = nullptr;  // to read initial temperatures, radii
+  InteriorState* state = nullptr;       // where the process declares its per-particle state
 };
 
 // What a process type declares beside its schema: the probes it offers.

@@ -156,8 +156,8 @@ void MoistureProcess::begin_update(const particle::ProcessContext& ctx, double) 
 void MoistureProcess::record_vapour(particle::ProcessContext& ctx, std::size_t particle, double mass, double T) {
   if (mass == 0.0) return;
   const double h = water_.h_vapour(T);
-  ctx.released.mass["H2O"] += mass;
-  ctx.released.heat += mass * h;
+  ctx.released.add_mass("H2O", particle, mass);
+  ctx.released.add_heat(particle, mass * h);
   vapour_enthalpy_ += mass * (h - water_.formation_enthalpy_liquid());
   step_net_[particle] += mass;
   if (mass > 0) evaporated_[particle] += mass;

@@ -180,7 +180,7 @@ void WoodConversion::after_heat_step(particle::ProcessContext& ctx, double dt) {
     }
     for (std::size_t q = 0; q < np; ++q) {
       if (step_products[q] == 0.0) continue;
-      ctx.released.mass[products_[q]] += step_products[q];
+      ctx.released.add_mass(products_[q], p, step_products[q]);
       released_[p * np + q] += step_products[q];
     }
     rate_[p] = step_volatiles / dt;

@@ -171,7 +171,7 @@ TEST_CASE("a restarted run continues bit-for-bit", "[cli]") {
   collect(xdem::io::CheckpointReader((full / "checkpoint_80s.h5").string()), "/", a);
   collect(xdem::io::CheckpointReader((restarted / "checkpoint_80s.h5").string()), "/", b);
   REQUIRE(a.size() == b.size());
-  REQUIRE(a.count("components/wood/interior") == 1);
+  REQUIRE(a.count("components/wood/interior/heat") == 1);
   for (const auto& [path, values] : a) {
     INFO(path);
     REQUIRE(b.count(path) == 1);

@@ -6,6 +6,7 @@
 #include "flowsheet/component.hpp"
 #include "io/checkpoint.hpp"
 #include "thermo/fluid.hpp"
+#include "thermo/gas_mixture.hpp"
 #include "thermo/species.hpp"
 
 namespace xdem::plugins {
@@ -14,9 +15,13 @@ namespace {
 using namespace xdem::flowsheet;
 
 struct UniformSurroundings final : SurroundingsData {
-  FluidSample sample;
+  FluidSample state;
   std::shared_ptr<const thermo::Fluid> model;
-  FluidSample at(const std::array<double, 3>&) const override { return sample; }
+  std::vector<std::string> gas_species;  // of a gas mixture, with their mole fractions
+  std::vector<double> mole_fractions;
+  FluidSample at(const Position&) const override { return state; }
+  const std::vector<std::string>& species() const override { return gas_species; }
+  std::vector<double> composition() const override { return mole_fractions; }
   const thermo::Fluid& fluid() const override { return *model; }
 };
 
@@ -38,7 +43,11 @@ class UniformStream final : public Component {
     }
     auto data = std::make_shared<UniformSurroundings>();
     data->model = model_;
-    FluidSample& s = data->sample;
+    if (const auto* mix = dynamic_cast<const thermo::GasMixture*>(model_.get())) {
+      data->gas_species = mix->species_names();
+      data->mole_fractions = mix->mole_fractions();
+    }
+    FluidSample& s = data->state;
     s.temperature = p.quantity("temperature");
     s.pressure = p.quantity("pressure");
     const auto u = p.vector("velocity");
@@ -64,8 +73,8 @@ class UniformStream final : public Component {
   void receive(const std::string& port, std::shared_ptr<const PortData> data) override {
     if (port != "sources") return Component::receive(port, std::move(data));
     const auto& s = static_cast<const SourcesData&>(*data);
-    heat_received_ += s.heat;
-    for (const auto& [species, m] : s.mass) mass_received_ += m;
+    heat_received_ += s.total_heat();
+    mass_received_ += s.total_mass();
   }
 
   double preferred_step() const override { return std::numeric_limits<double>::infinity(); }
@@ -74,7 +83,7 @@ class UniformStream final : public Component {
   double probe(const std::string& q) const override {
     if (q == "heat_received") return heat_received_;
     if (q == "mass_received") return mass_received_;
-    if (q == "temperature") return data_->sample.temperature;
+    if (q == "temperature") return data_->state.temperature;
     return Component::probe(q);
   }
 

@@ -11,6 +11,7 @@
 #include "io/particle_vtk_writer.hpp"
 #include "particle/heat_transfer_correlations.hpp"
 #include "particle/heat_conduction.hpp"
+#include "particle/interior_batch.hpp"
 #include "particle/pore_gas.hpp"
 #include "particle/process.hpp"
 #include "thermo/condensed_phase.hpp"
@@ -30,9 +31,11 @@ constexpr double kNormalTemperature = 273.15;  // K, of a "normal" volume flow (
 class PackedBed final : public Component {
  public:
   PackedBed(const Parameters& p, const BuildContext& ctx)
-      : Component(ctx.name), species_(ctx.species),
-        heat_(particle::Shape::Sphere, static_cast<std::size_t>(p.nested("particle").nested("interior").integer("cells")),
-              static_cast<std::size_t>(p.integer("cells")), heat_options(ctx.name)) {
+      : Component(ctx.name), species_(ctx.species), material_(find_material(p, ctx)),
+        interior_(std::make_unique<particle::InteriorBatch>(
+            particle::Shape::Sphere, static_cast<std::size_t>(p.nested("particle").nested("interior").integer("cells")),
+            static_cast<std::size_t>(p.integer("cells")), *material_, heat_options(ctx.name))),
+        heat_(interior_->heat()), environment_(interior_->environment()) {
     height_ = p.quantity("height");
     const double D = p.quantity("diameter");
     area_ = std::numbers::pi * D * D / 4.0;
@@ -40,10 +43,6 @@ class PackedBed final : public Component {
     dz_ = height_ / static_cast<double>(cells_);
     Parameters part = p.nested("particle");
     d_p_ = part.quantity("diameter");
-    const std::string material = part.string("material");
-    if (!ctx.condensed->contains(material))
-      part.fail("material", "unknown material '" + material + "'; " + suggest(material, ctx.condensed->names()));
-    material_ = &ctx.condensed->get(material);
     heat_.set_radius(d_p_ / 2);
     heat_.set_temperature(part.quantity("temperature"));
     step_ = p.quantity("time_step");
@@ -51,14 +50,11 @@ class PackedBed final : public Component {
     // Processes: exactly one must own the pore gas (the bed gas is its reservoir).
     if (!p.given("processes")) p.fail("processes", "a packed bed needs a process with pore gas (reduction/tungsten_oxide)");
     Config list = p.node("processes");
-    particle::ProcessBuildContext pctx{ctx.name, cells_, heat_.cells(), particle::Shape::Sphere, material_,
-                                       ctx.species, ctx.condensed, &heat_};
+    if (!list.is_sequence()) list.fail("'processes' is a list: [{type: ...}, ...]");
     for (std::size_t i = 0; i < list.size(); ++i) {
       Config node = list[i];
-      if (!node.is_map() || !node.has("type"))
-        node.fail("a process is a map with a 'type'; " + suggest("", particle::process_registry().names()));
-      processes_.push_back(particle::process_registry().create(node["type"].scalar(), node, pctx));
-      if (auto* pg = dynamic_cast<particle::PoreGasProcess*>(processes_.back().get())) {
+      particle::Process& proc = interior_->add_process(node, {ctx.name, ctx.species, ctx.condensed});
+      if (auto* pg = dynamic_cast<particle::PoreGasProcess*>(&proc)) {
         if (pore_) node.fail("only one process of a packed bed may own the pore gas");
         pore_ = &pg->pore_gas();
       }
@@ -140,7 +136,7 @@ class PackedBed final : public Component {
 
     const auto* mat = material_;
     const double eps_p = 0.3;
-    heat_.set_property_evaluator([mat, eps_p](const double* T, std::size_t n, double* rho_cp, double* k) {
+    interior_->set_base_properties([mat, eps_p](const double* T, std::size_t n, double* rho_cp, double* k) {
       for (std::size_t i = 0; i < n; ++i) {
         rho_cp[i] = (1.0 - eps_p) * mat->density(T[i]) * mat->cp(T[i]);
         k[i] = (1.0 - eps_p) * mat->conductivity(T[i]);
@@ -179,12 +175,7 @@ class PackedBed final : public Component {
   void step(double t, double dt) {
     current_dt_ = dt;
     update_boundary();
-    std::fill(heat_.heat_source().begin(), heat_.heat_source().end(), 0.0);
-    released_.clear();
-    particle::ProcessContext pc{heat_, *material_, environment_, released_, t};
-    for (auto& proc : processes_) proc->before_heat_step(pc, dt);
-    heat_.step(dt);
-    for (auto& proc : processes_) proc->after_heat_step(pc, dt);
+    interior_->step(t, dt);
     const std::size_t G = pore_->gas_count();
     const auto in = inlet_flow();
     double mass_out = 0.0;
@@ -214,7 +205,7 @@ class PackedBed final : public Component {
       out.push_back({"y_out_" + g, "1", "mass fraction of " + g + " in the outlet gas (averaged over the last step)"});
       out.push_back({"x_out_" + g, "1", "mole fraction of " + g + " in the outlet gas (averaged over the last step)"});
     }
-    for (const auto& proc : processes_)
+    for (const auto& proc : interior_->processes())
       for (const auto& q : proc->probes()) out.push_back({"cell0_" + q.name, q.unit, q.doc + " (inlet cell)"});
     return out;
   }
@@ -252,7 +243,7 @@ class PackedBed final : public Component {
       return s / static_cast<double>(cells_);
     }
     if (q == "void_fraction") return void_fraction_;
-    for (const auto& proc : processes_)
+    for (const auto& proc : interior_->processes())
       for (const auto& pq : proc->probes())
         if (q == "cell0_" + pq.name) return proc->probe(pq.name, 0);
     return Component::probe(q);
@@ -275,12 +266,12 @@ class PackedBed final : public Component {
     out.scalars.push_back({"T_gas", T_gas_});
     out.scalars.push_back({"particles_represented", std::vector<double>(cells_, per_cell_)});
     out.vectors.push_back({"velocity", std::vector<io::Vec3>(cells_, io::Vec3{0, 0, 0})});
-    for (const auto& proc : processes_)
+    for (const auto& proc : interior_->processes())
       for (auto& field : proc->particle_fields()) out.scalars.push_back(std::move(field));
   }
 
   void save(io::CheckpointWriter& out, const std::string& group) const override {
-    out.write(group + "/interior", heat_.save_state());
+    for (const auto& [name, values] : interior_->save()) out.write(group + "/interior/" + name, values);
     std::vector<double> s = T_gas_;
     s.insert(s.end(), q_particles_.begin(), q_particles_.end());
     s.insert(s.end(), y_out_.begin(), y_out_.end());
@@ -290,15 +281,11 @@ class PackedBed final : public Component {
     s.insert(s.end(), outlet_rate_.begin(), outlet_rate_.end());
     s.insert(s.end(), pressure_.begin(), pressure_.end());
     out.write(group + "/bed", s);
-    for (std::size_t i = 0; i < processes_.size(); ++i)
-      out.write(group + "/process_" + std::to_string(i), processes_[i]->save_state());
   }
 
   void restore(const io::CheckpointReader& in, const std::string& group) override {
     try {
-      heat_.restore_state(in.read_doubles(group + "/interior"));
-      for (std::size_t i = 0; i < processes_.size(); ++i)
-        processes_[i]->restore_state(in.read_doubles(group + "/process_" + std::to_string(i)));
+      interior_->restore(in.read_doubles_under(group + "/interior"));
     } catch (const std::invalid_argument& e) {
       throw InputError(SourceLocation{in.path(), 0, 0},
                        "checkpoint state of '" + name() + "' does not fit this flowsheet: " + e.what());
@@ -322,12 +309,20 @@ class PackedBed final : public Component {
        << " kg; element balances W " << probe("balance_W") << ", O " << probe("balance_O") << ", H "
        << probe("balance_H") << " (relative)";
     std::vector<std::string> lines{os.str()};
-    for (const auto& proc : processes_)
+    for (const auto& proc : interior_->processes())
       for (auto& line : proc->summary()) lines.push_back(std::move(line));
     return lines;
   }
 
  private:
+  static const thermo::CondensedPhase* find_material(const Parameters& p, const BuildContext& ctx) {
+    const Parameters part = p.nested("particle");
+    const std::string material = part.string("material");
+    if (!ctx.condensed->contains(material))
+      part.fail("material", "unknown material '" + material + "'; " + suggest(material, ctx.condensed->names()));
+    return &ctx.condensed->get(material);
+  }
+
   static particle::HeatConductionOptions heat_options(const std::string& name) {
     particle::HeatConductionOptions o;
     o.component = name;
@@ -359,10 +354,7 @@ class PackedBed final : public Component {
     const double cp = gas_->cp_mass(T_in);
     const double wall_area = std::numbers::pi * std::sqrt(4.0 * area_ / std::numbers::pi) * dz_;
     const std::size_t n = cells_;
-    environment_.temperature.resize(n);
-    environment_.pressure.resize(n);
-    environment_.speed.resize(n);
-    environment_.alpha.resize(n);
+    environment_.resize(n);
     environment_.fluid = gas_.get();
     double T_up = T_in, p = p_in;
     const double e = void_fraction_;
@@ -387,6 +379,7 @@ class PackedBed final : public Component {
       heat_.heat_transfer_coefficient()[j] = environment_.alpha[j];
       heat_.ambient_temperature()[j] = T_gas_[j];
       heat_.emissivity()[j] = 0.0;
+      environment_.radiation_temperature[j] = T_gas_[j];
     }
   }
 
@@ -438,15 +431,14 @@ class PackedBed final : public Component {
 
  private:
   const thermo::SpeciesDatabase* species_;
-  HeatConductionBatch heat_;
   const thermo::CondensedPhase* material_ = nullptr;
+  std::unique_ptr<particle::InteriorBatch> interior_;
+  particle::HeatConductionBatch& heat_;
+  particle::ParticleEnvironment& environment_;
   std::vector<const thermo::CondensedPhase*> solids_;
-  std::vector<std::unique_ptr<particle::Process>> processes_;
   particle::PoreGasBatch* pore_ = nullptr;
   std::unique_ptr<thermo::GasMixture> gas_;
   std::shared_ptr<const StreamData> inlet_port_;
-  particle::ParticleEnvironment environment_;
-  particle::ReleasedSources released_;
   double height_ = 0, area_ = 0, dz_ = 0, d_p_ = 0, step_ = 1, current_dt_ = 1;
   std::size_t cells_ = 0;
   double T_in_ = 0, p_in_ = 0, T_wall_ = 0, h_wall_ = 0, powder_mass_ = 0, per_cell_ = 0, void_fraction_ = 0;

@@ -344,10 +344,10 @@ class CharConversion final : public particle::Process {
       for (std::size_t g = 0; g < G; ++g) {
         const double n = scale * moles_[p * G + g];
         if (n == 0.0) continue;
-        ctx.released.mass[gases_[g]->name()] += n * gases_[g]->molar_mass();
+        ctx.released.add_mass(gases_[g]->name(), p, n * gases_[g]->molar_mass());
         released_heat += n * gases_[g]->h_molar(Ts0_[p]);
       }
-      ctx.released.heat += released_heat;
+      ctx.released.add_heat(p, released_heat);
       heat_released_[p] += step_heat_[p];
       rate_[p] = scale * lost_[p] / dt;
       burnt_total_ += scale * lost_[p];

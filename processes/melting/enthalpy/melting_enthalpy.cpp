@@ -199,16 +199,15 @@ class MeltingEnthalpy final : public particle::Process {
       melted_any = melted_any || step_mass_[p] > 0.0 || step_extra_[p] != 0.0;
     }
 
-    double mass = 0.0, heat_out = 0.0, solid_scale = 0.0;
+    double heat_out = 0.0, solid_scale = 0.0;
     for (std::size_t p = 0; p < count_; ++p) {
-      mass += step_mass_[p];
+      if (step_mass_[p] > 0.0) ctx.released.add_mass(melt_species_, p, step_mass_[p]);
+      ctx.released.add_heat(p, step_mass_[p] * h_release_ + step_extra_[p]);
       heat_out += step_mass_[p] * h_release_ + step_extra_[p];
       solid_scale += step_mass_[p] * (h_m_ + L_) + step_extra_[p];
       melted_[p] += step_mass_[p];
       rate_[p] = step_mass_[p] / dt;
     }
-    if (mass > 0.0) ctx.released.mass[melt_species_] += mass;
-    ctx.released.heat += heat_out;
     released_heat_ += heat_out;
     melt_out_ += solid_scale;
 

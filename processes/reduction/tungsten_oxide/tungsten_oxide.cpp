@@ -202,8 +202,8 @@ class TungstenOxideReduction final : public particle::PoreGasProcess {
         if (sp->name() == "H2O") water_[p] += moles * sp->molar_mass();
         if (sp->name() == "H2") hydrogen_[p] -= moles * sp->molar_mass();
         if (pore_.reservoir(p).enabled || moles == 0.0) continue;
-        ctx.released.mass[sp->name()] += moles * sp->molar_mass();
-        ctx.released.heat += moles * sp->h_molar(Ts[p]);
+        ctx.released.add_mass(sp->name(), p, moles * sp->molar_mass());
+        ctx.released.add_heat(p, moles * sp->h_molar(Ts[p]));
       }
   }
 

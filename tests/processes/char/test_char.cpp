@@ -175,7 +175,7 @@ TEST_CASE("char/oxidation_gasification: reaction heat of an adiabatic particle f
         const double burnt = m_before - rig.probe("char_mass");
         const double expected = burnt / carbon() * -c.dh(T_before);  // J into the particle
         worst_step = std::max(worst_step, std::abs(rig.heat.source_heat()[0] - expected) / std::abs(expected));
-        energy_residual += particle_enthalpy() - H_before + rig.released.heat;
+        energy_residual += particle_enthalpy() - H_before + rig.released().total_heat();
         heat_scale += std::abs(expected);
         source_total += rig.heat.source_heat()[0];
         const auto T = rig.heat.temperature();
@@ -260,7 +260,7 @@ TEST_CASE("char/oxidation_gasification: constant-density shrinking follows r/r0 
   const double m_ghost = rig.probe("char_mass");
   rig.step(1.0);
   CHECK(rig.probe("char_mass") == m_ghost);
-  CHECK(rig.released.mass.empty());
+  CHECK(rig.released().total_mass() == 0.0);
 }
 
 TEST_CASE("char/oxidation_gasification: the particles of a batch convert independently", "[char]") {
@@ -280,18 +280,8 @@ TEST_CASE("char/oxidation_gasification: the particles of a batch convert indepen
     batch.heat.set_temperature(1100.0);
     batch.heat.radius()[1] = 4e-3;
     for (std::size_t i = 0; i < 4; ++i) batch.heat.temperature()[batch.heat.index(1, i)] = 1150.0;
-    batch.process = xdem::particle::process_registry().create(
-        "char/oxidation_gasification", xdem::Config::parse_string(y, "process.yaml"),
-        xdem::particle::ProcessBuildContext{"wood", 3, 4, Shape::Sphere, &batch.material, &species(),
-                                            &batch.condensed, &batch.heat});
-    const xdem::particle::Process* proc = batch.process.get();
-    batch.heat.set_property_evaluator([proc](const double* T, std::size_t n, double* rho_cp, double* k) {
-      for (std::size_t i = 0; i < n; ++i) {
-        rho_cp[i] = kRho * kCp;
-        k[i] = kK;
-      }
-      proc->adjust_properties(T, n, rho_cp, k);
-    });
+    batch.process = &batch.interior.add_process(xdem::Config::parse_string(y, "process.yaml"),
+                                                {"wood", &species(), &batch.condensed});
     batch.heat.update_outputs();
     Rig small(constant_char(), Shape::Sphere, 4), large(constant_char(), Shape::Sphere, 4);
     small.surroundings("N2", 1150.0, 1e5, 25.0);

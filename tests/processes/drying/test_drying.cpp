@@ -78,8 +78,8 @@ TEST_CASE("drying/kinetic: closed energy balance to round-off", "[drying][kineti
   CHECK(rig.heat_in == Approx(b.heat_in).epsilon(1e-14));
   // The host's view: what was released carries exactly the vapour's enthalpy.
   const double h_f = rig.drying().water().formation_enthalpy_liquid();
-  CHECK(std::abs(rig.released_heat - rig.released_h2o * h_f - b.vapour_enthalpy) < 1e-11 * b.heat_in);
-  CHECK(rig.released_h2o == Approx(rig.probe("evaporated_mass")).epsilon(1e-14));
+  CHECK(std::abs(rig.released_heat - rig.released_h2o() * h_f - b.vapour_enthalpy) < 1e-11 * b.heat_in);
+  CHECK(rig.released_h2o() == Approx(rig.probe("evaporated_mass")).epsilon(1e-14));
 }
 
 TEST_CASE("drying/thermal: closed energy balance through condensation and drying", "[drying][thermal][energy]") {
@@ -97,8 +97,8 @@ TEST_CASE("drying/thermal: closed energy balance through condensation and drying
   CHECK(b.heat_in > 0.0);
   CHECK(std::abs(b.residual()) < 1e-11 * b.heat_in);
   const double h_f = rig.drying().water().formation_enthalpy_liquid();
-  CHECK(std::abs(rig.released_heat - rig.released_h2o * h_f - b.vapour_enthalpy) < 1e-11 * b.heat_in);
-  CHECK(rig.released_h2o == Approx(rig.probe("evaporated_mass") - rig.probe("condensed_mass")).epsilon(1e-12));
+  CHECK(std::abs(rig.released_heat - rig.released_h2o() * h_f - b.vapour_enthalpy) < 1e-11 * b.heat_in);
+  CHECK(rig.released_h2o() == Approx(rig.probe("evaporated_mass") - rig.probe("condensed_mass")).epsilon(1e-12));
   // Dry at the end, the particle has reached the steam temperature.
   CHECK(std::abs(rig.heat.centre_temperature()[0] - 443.15) < 0.5);
 }

@@ -75,12 +75,13 @@ inline void melting_step(particle::HeatConductionBatch& heat, const thermo::Cond
   }
   particle::ParticleEnvironment environment;
   particle::ReleasedSources released;
+  released.reset(heat.size());
   particle::ProcessContext ctx{heat, material, environment, released, heat.time()};
   process.before_heat_step(ctx, dt);
   heat.step(dt);
   process.after_heat_step(ctx, dt);
-  for (const auto& [species, m] : released.mass) books.released_mass += m;
-  books.released_heat += released.heat;
+  books.released_mass += released.total_mass();
+  books.released_heat += released.total_heat();
   for (std::size_t p = 0; p < heat.size(); ++p) books.surface_heat += heat.surface_heat()[p];
 }
 

@@ -35,21 +35,22 @@ double arrhenius(double A, double E, double T) { return A * std::exp(-E / (xdem:
 const WoodConversion& wood(const Rig& rig) { return dynamic_cast<const WoodConversion&>(*rig.process); }
 
 // A particle at T in a gas at T: the temperature stays T to round-off (no reaction heat).
-Rig isothermal(const std::string& yaml, double T, Shape shape = Shape::Sphere, std::size_t cells = 6,
-               std::size_t particles = 1) {
-  register_processes();
-  Rig rig(constant_wood(), shape, cells, particles);
-  rig.surroundings("N2", T, 1e5, 20.0);
-  rig.build(yaml, 5e-3, T);
-  return rig;
-}
+struct Isothermal : Rig {
+  Isothermal(const std::string& yaml, double T, Shape shape = Shape::Sphere, std::size_t cells = 6,
+             std::size_t particles = 1)
+      : Rig(constant_wood(), shape, cells, particles) {
+    register_processes();
+    surroundings("N2", T, 1e5, 20.0);
+    build(yaml, 5e-3, T);
+  }
+};
 
 }  // namespace
 
 TEST_CASE("pyrolysis/single_rate: isothermal conversion follows exp(-k t)", "[pyrolysis][single_rate]") {
   // Default constants of Di Blasi & Branca (2001): ln A = 22.2, E = 141.2 kJ/mol.
   for (double T : {550.0, 600.0, 650.0, 700.0}) {
-    Rig rig = isothermal("{type: pyrolysis/single_rate, char_yield: 20 %}", T);
+    Isothermal rig("{type: pyrolysis/single_rate, char_yield: 20 %}", T);
     const double k = arrhenius(std::exp(22.2), 141.2e3, T);
     CHECK(wood(rig).total_rate_constant(T) == Approx(k).epsilon(1e-14));
     CHECK(wood(rig).initial_wood_density() == 500.0);
@@ -100,7 +101,7 @@ TEST_CASE("pyrolysis/single_rate: given constants and the wood density of the ma
 }
 
 TEST_CASE("pyrolysis/single_rate: volatiles split into gas species", "[pyrolysis][single_rate]") {
-  Rig rig = isothermal(
+  Isothermal rig(
       "{type: pyrolysis/single_rate, char_yield: 25 %, volatile_species: {CO: 0.3, CO2: 0.45, H2O: 0.25}}", 650.0);
   for (int n = 0; n < 20; ++n) rig.step(10.0);
   const double m0 = wood(rig).initial_wood_mass(0), lost = m0 - rig.probe("wood_mass");
@@ -114,7 +115,7 @@ TEST_CASE("pyrolysis/single_rate: volatiles split into gas species", "[pyrolysis
 TEST_CASE("pyrolysis/competing_rates: isothermal yields are k_i / sum k", "[pyrolysis][competing_rates]") {
   // Thurner & Mann (1981) constants as tabulated by Di Blasi (2008).
   for (double T : {573.0, 623.0, 673.0, 773.0}) {
-    Rig rig = isothermal("{type: pyrolysis/competing_rates}", T, Shape::Cylinder, 5, 2);
+    Isothermal rig("{type: pyrolysis/competing_rates}", T, Shape::Cylinder, 5, 2);
     const double k1 = arrhenius(1.44e4, 88.6e3, T), k2 = arrhenius(4.13e6, 112.7e3, T),
                  k3 = arrhenius(7.38e5, 106.5e3, T), K = k1 + k2 + k3;
     CHECK(wood(rig).total_rate_constant(T) == Approx(K).epsilon(1e-14));
@@ -204,8 +205,8 @@ TEST_CASE("pyrolysis: heat capacity and conductivity follow the conversion from 
 }
 
 TEST_CASE("pyrolysis: checkpoints continue bit-for-bit", "[pyrolysis]") {
-  Rig a = isothermal("{type: pyrolysis/competing_rates}", 650.0);
-  Rig b = isothermal("{type: pyrolysis/competing_rates}", 650.0);
+  Isothermal a("{type: pyrolysis/competing_rates}", 650.0);
+  Isothermal b("{type: pyrolysis/competing_rates}", 650.0);
   for (int n = 0; n < 10; ++n) a.step(0.3);
   const auto state = a.process->save_state();
   b.process->restore_state(state);
@@ -215,7 +216,7 @@ TEST_CASE("pyrolysis: checkpoints continue bit-for-bit", "[pyrolysis]") {
     b.step(0.3);
   }
   CHECK(a.process->save_state() == b.process->save_state());
-  Rig c = isothermal("{type: pyrolysis/competing_rates}", 650.0, Shape::Sphere, 3);
+  Isothermal c("{type: pyrolysis/competing_rates}", 650.0, Shape::Sphere, 3);
   CHECK_THROWS_AS(c.process->restore_state(state), std::invalid_argument);
 }
 

@@ -190,6 +190,7 @@ TEST_CASE("tungsten oxide: the process conserves W, O and H in an open particle"
   env.alpha = {0.0, 0.0};
   env.fluid = &gas;
   particle::ReleasedSources released;
+  released.reset(2);
   std::map<std::string, double> total;
   auto elements = [&](std::size_t p, const std::string& el) {
     double n = 0;
@@ -211,7 +212,7 @@ TEST_CASE("tungsten oxide: the process conserves W, O and H in an open particle"
   const double w0 = elements(0, "W"), o0 = elements(0, "O"), h0 = elements(0, "H");
   double o_out = 0, h_out = 0;
   for (int k = 0; k < 30; ++k) {
-    released.clear();
+    released.reset(2);
     std::fill(heat.heat_source().begin(), heat.heat_source().end(), 0.0);
     particle::ProcessContext c2{heat, *wo2, env, released, t};
     proc->before_heat_step(c2, 20.0);
@@ -231,8 +232,8 @@ TEST_CASE("tungsten oxide: the process conserves W, O and H in an open particle"
   CHECK(std::abs(elements(0, "O") + o_out - o0) <= 1e-10 * o0);
   CHECK(std::abs(elements(0, "H") + h_out - h0) <= 1e-10 * o0);
   // released mass (both particles): water out, hydrogen in
-  CHECK(released.mass.at("H2O") > 0.0);
-  CHECK(released.mass.at("H2") < 0.0);
+  CHECK(released.total_mass("H2O") > 0.0);
+  CHECK(released.total_mass("H2") < 0.0);
 }
 
 TEST_CASE("tungsten oxide: bad input is rejected with a located message") {
