@@ -61,6 +61,9 @@ class Schema {
   ParamSpec& map(const std::string& name, const std::string& doc);
   ParamSpec& list(const std::string& name, const std::string& doc);
   ParamSpec& any(const std::string& name, const std::string& doc);
+  // A parameter declared by another schema, for a schema composed of others' parameters
+  // (the contact model of its sub-models').
+  ParamSpec& include(ParamSpec spec) { return add(std::move(spec)); }
 
   // Keys that are accepted but belong to the caller (e.g. "type").
   void allow(const std::string& key) { reserved_.push_back(key); }

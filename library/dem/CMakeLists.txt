@@ -6,6 +6,8 @@ add_library(xdem_dem STATIC
   contact_history.cpp
   material.cpp
   contact_model.cpp
+  contact_submodels.cpp
+  input_schema.cpp
   walls.cpp
   neighbour_search.cpp
   system.cpp

@@ -3,8 +3,11 @@
 // particle-particle and particle-wall contacts: a wall is a body of infinite mass and
 // radius, so it enters with arm_j = 0 and r_eff = radius of the particle, m_eff = its mass.
 // The kernel is a template over the sub-models so that every combination compiles to
-// straight-line code; `history` holds the contact's springs (tangential, then rolling)
-// and is updated in place when `dt` > 0 (dt = 0 evaluates without advancing them).
+// straight-line code; the damping model enters as its coefficient C in the pair table
+// (g = C sqrt(S m*), contact_model.hpp), so it needs no kernel of its own. `history` holds
+// the contact's springs (tangential, then rolling) and is updated in place when `dt` > 0
+// (dt = 0 evaluates without advancing them). Its size is what the chosen sub-models
+// declare in their registries (contact_submodels.hpp); tests/dem checks the two agree.
 #pragma once
 
 #include <algorithm>
@@ -47,32 +50,36 @@ inline Vec3 to_tangent_plane(const Vec3& s, const Vec3& n) {
   return p;
 }
 
-template <NormalModel N, TangentialModel T, RollingModel R>
+template <NormalModel N, TangentialModel T, RollingModel R, TwistingModel W = TwistingModel::None>
 struct ContactKernel {
   static constexpr NormalModel normal_model = N;
   static constexpr TangentialModel tangential_model = T;
   static constexpr RollingModel rolling_model = R;
+  static constexpr TwistingModel twisting_model = W;
   static constexpr std::size_t tangential_offset = 0;
   static constexpr std::size_t rolling_offset = T == TangentialModel::History ? 3 : 0;
   static constexpr std::size_t history_size = rolling_offset + (R == RollingModel::Epsd ? 3 : 0);
 
   static inline void evaluate(const PairCoefficients& c, const ContactSettings& s, const ContactState& g, double dt,
                               double* history, ContactResult& out) {
+    static_assert(T == TangentialModel::None || T == TangentialModel::History, "a tangential model without a kernel");
+    static_assert(W == TwistingModel::None, "a twisting model without a kernel");
     const Vec3& n = g.normal;
     const double vn = dot(g.v_rel, n);
     double fn, kn, kt, gt;
     if constexpr (N == NormalModel::Hertz) {
       const double a = std::sqrt(g.r_eff * g.overlap);  // Hertz contact radius
       kn = (4.0 / 3.0) * c.youngs * a;
-      const double gn = c.hertz_damping * std::sqrt(2.0 * c.youngs * a * g.m_eff);
+      const double gn = c.damping * std::sqrt(2.0 * c.youngs * a * g.m_eff);
       fn = kn * g.overlap - gn * vn;
       kt = 8.0 * c.shear * a;
       gt = gn * c.tangential_damping_ratio;
     } else {
+      static_assert(N == NormalModel::Linear, "a normal model without a kernel");
       kn = c.kn;
-      fn = kn * g.overlap - c.linear_damping * std::sqrt(kn * g.m_eff) * vn;
+      fn = kn * g.overlap - c.damping * std::sqrt(kn * g.m_eff) * vn;
       kt = c.kt;
-      gt = c.linear_damping * std::sqrt(kt * g.m_eff);
+      gt = c.damping * std::sqrt(kt * g.m_eff);
     }
     if (s.limit_force && fn < 0.0) fn = 0.0;
     out.normal_force = fn;
@@ -113,6 +120,7 @@ struct ContactKernel {
         const double w2 = norm2(wr);
         if (w2 > 0.0) m = (-limit / std::sqrt(w2)) * wr;
       } else {
+        static_assert(R == RollingModel::Epsd, "a rolling model without a kernel");
         double* h = history + rolling_offset;
         const double kr = 2.25 * kn * c.rolling_friction * c.rolling_friction * g.r_eff * g.r_eff;
         Vec3 spring = to_tangent_plane(Vec3{h[0], h[1], h[2]}, n);

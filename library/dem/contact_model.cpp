@@ -4,47 +4,21 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "dem/contact_submodels.hpp"
+
 namespace xdem::dem {
+namespace {
 
-const std::vector<std::string>& normal_model_names() {
-  static const std::vector<std::string> names{"hertz", "linear"};
-  return names;
-}
-const std::vector<std::string>& tangential_model_names() {
-  static const std::vector<std::string> names{"history", "none"};
-  return names;
-}
-const std::vector<std::string>& rolling_model_names() {
-  static const std::vector<std::string> names{"none", "constant_torque", "epsd"};
-  return names;
-}
-
-std::optional<NormalModel> parse_normal_model(const std::string& name) {
-  if (name == "hertz") return NormalModel::Hertz;
-  if (name == "linear") return NormalModel::Linear;
-  return std::nullopt;
-}
-std::optional<TangentialModel> parse_tangential_model(const std::string& name) {
-  if (name == "history") return TangentialModel::History;
-  if (name == "none") return TangentialModel::None;
-  return std::nullopt;
-}
-std::optional<RollingModel> parse_rolling_model(const std::string& name) {
-  if (name == "none") return RollingModel::None;
-  if (name == "constant_torque") return RollingModel::ConstantTorque;
-  if (name == "epsd") return RollingModel::Epsd;
-  return std::nullopt;
-}
-std::string to_string(NormalModel m) { return m == NormalModel::Hertz ? "hertz" : "linear"; }
-std::string to_string(TangentialModel m) { return m == TangentialModel::History ? "history" : "none"; }
-std::string to_string(RollingModel m) {
-  switch (m) {
-    case RollingModel::None: return "none";
-    case RollingModel::ConstantTorque: return "constant_torque";
-    case RollingModel::Epsd: return "epsd";
+// C of g = C sqrt(S m*) for damping ratio b.
+double damping_coefficient(DampingModel d, double beta) {
+  switch (d) {
+    case DampingModel::Tsuji: return 2.0 * std::sqrt(5.0 / 6.0) * beta;
+    case DampingModel::LinearDashpot: return 2.0 * beta;
   }
-  return "?";
+  throw std::logic_error("invalid damping model " + std::to_string(static_cast<int>(d)));
 }
+
+}  // namespace
 
 double damping_ratio(double restitution) {
   if (restitution >= 1.0) return 0.0;
@@ -54,6 +28,9 @@ double damping_ratio(double restitution) {
 
 ContactModel::ContactModel(const ContactSettings& settings, const MaterialTable& materials)
     : settings_(settings), n_(materials.size()) {
+  if (!settings_.damping) settings_.damping = default_damping(settings_.normal);
+  // Every choice must be a registered sub-model; together they keep this much history.
+  for (const auto* e : chosen_submodels(settings_)) history_size_ += e->extra.history_size;
   if (settings_.normal == NormalModel::Linear && !(settings_.stiffness > 0.0))
     throw std::invalid_argument("the linear normal model needs a positive stiffness");
   if (!(settings_.tangential_stiffness_ratio > 0.0))
@@ -69,9 +46,8 @@ ContactModel::ContactModel(const ContactSettings& settings, const MaterialTable&
       c.shear = materials.effective_shear_modulus(ia, ib);
       c.restitution = p.restitution;
       c.beta = damping_ratio(p.restitution);
-      c.hertz_damping = 2.0 * std::sqrt(5.0 / 6.0) * c.beta;
+      c.damping = damping_coefficient(*settings_.damping, c.beta);
       c.tangential_damping_ratio = std::sqrt(4.0 * c.shear / c.youngs);
-      c.linear_damping = 2.0 * c.beta;
       c.kn = settings_.stiffness;
       c.kt = settings_.tangential_stiffness_ratio * settings_.stiffness;
       c.friction = p.friction;
@@ -79,16 +55,11 @@ ContactModel::ContactModel(const ContactSettings& settings, const MaterialTable&
     }
 }
 
-std::size_t ContactModel::history_size() const {
-  std::size_t s = 0;
-  if (settings_.tangential == TangentialModel::History) s += 3;
-  if (settings_.rolling == RollingModel::Epsd) s += 3;
-  return s;
-}
 
 std::string ContactModel::describe() const {
-  return to_string(settings_.normal) + " + " + to_string(settings_.tangential) + " + " + to_string(settings_.rolling) +
-         (settings_.limit_force ? " (normal force limited to repulsion)" : "");
+  std::string out;
+  for (const auto* e : chosen_submodels(settings_)) out += (out.empty() ? "" : " + ") + e->name;
+  return out + (settings_.limit_force ? " (normal force limited to repulsion)" : "");
 }
 
 }  // namespace xdem::dem

@@ -513,7 +513,8 @@ void System::force_loop(bool advance_history, bool loads_set) {
   constexpr bool kEpsd = Kernel::rolling_model == RollingModel::Epsd;
   // The common Hertz + history model runs through the vectorised batch kernel.
   constexpr bool kBatched = !Record && Kernel::normal_model == NormalModel::Hertz &&
-                            Kernel::tangential_model == TangentialModel::History && !kRolling;
+                            Kernel::tangential_model == TangentialModel::History && !kRolling &&
+                            Kernel::twisting_model == TwistingModel::None;
   const std::size_t n = store_.size();
   const Vec3* x = store_.position().data();
   const Vec3* v = store_.velocity().data();
@@ -651,7 +652,7 @@ void System::force_loop(bool advance_history, bool loads_set) {
           if (!bt_.uniform || c == 0) {
             bt_.youngs[c] = pc.youngs;
             bt_.shear[c] = pc.shear;
-            bt_.damping[c] = pc.hertz_damping;
+            bt_.damping[c] = pc.damping;
             bt_.ratio[c] = pc.tangential_damping_ratio;
             bt_.friction[c] = pc.friction;
           }
@@ -789,22 +790,40 @@ void System::force_loop(bool advance_history, bool loads_set) {
 
 namespace {
 
-// Turns the run-time choice of sub-models into one compiled kernel.
+// Turns the run-time choice of sub-models into one compiled kernel. Every switch names
+// every value; a value outside the enum is a bug, never quietly another model.
+[[noreturn]] void invalid_choice(const char* role, int value) {
+  throw std::logic_error(std::string("no compiled kernel for ") + role + " model " + std::to_string(value));
+}
+
 template <class F>
 void with_kernel(const ContactSettings& s, F&& call) {
+  auto twist = [&]<NormalModel N, TangentialModel T, RollingModel R>() {
+    switch (s.twisting) {
+      case TwistingModel::None: return call.template operator()<ContactKernel<N, T, R, TwistingModel::None>>();
+    }
+    invalid_choice("twisting", static_cast<int>(s.twisting));
+  };
   auto roll = [&]<NormalModel N, TangentialModel T>() {
     switch (s.rolling) {
-      case RollingModel::None: call.template operator()<ContactKernel<N, T, RollingModel::None>>(); break;
-      case RollingModel::ConstantTorque: call.template operator()<ContactKernel<N, T, RollingModel::ConstantTorque>>(); break;
-      case RollingModel::Epsd: call.template operator()<ContactKernel<N, T, RollingModel::Epsd>>(); break;
+      case RollingModel::None: return twist.template operator()<N, T, RollingModel::None>();
+      case RollingModel::ConstantTorque: return twist.template operator()<N, T, RollingModel::ConstantTorque>();
+      case RollingModel::Epsd: return twist.template operator()<N, T, RollingModel::Epsd>();
     }
+    invalid_choice("rolling", static_cast<int>(s.rolling));
   };
   auto tang = [&]<NormalModel N>() {
-    if (s.tangential == TangentialModel::History) roll.template operator()<N, TangentialModel::History>();
-    else roll.template operator()<N, TangentialModel::None>();
+    switch (s.tangential) {
+      case TangentialModel::None: return roll.template operator()<N, TangentialModel::None>();
+      case TangentialModel::History: return roll.template operator()<N, TangentialModel::History>();
+    }
+    invalid_choice("tangential", static_cast<int>(s.tangential));
   };
-  if (s.normal == NormalModel::Hertz) tang.template operator()<NormalModel::Hertz>();
-  else tang.template operator()<NormalModel::Linear>();
+  switch (s.normal) {
+    case NormalModel::Hertz: return tang.template operator()<NormalModel::Hertz>();
+    case NormalModel::Linear: return tang.template operator()<NormalModel::Linear>();
+  }
+  invalid_choice("normal", static_cast<int>(s.normal));
 }
 
 }  // namespace
@@ -903,25 +922,30 @@ TimeStepReport System::time_step_report() const {
   rep.critical_material = materials_[static_cast<std::size_t>(mat[which])].name;
   std::ostringstream os;
   os.precision(4);
-  if (model_.settings().normal == NormalModel::Linear) {
-    // Velocity Verlet is stable for dt < 2/omega, omega = sqrt(k/m*); the lightest
-    // particle against an equal one (m* = m/2) is the stiffest oscillator.
-    double mmin = std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i < store_.size(); ++i)
-      if (m[i] < mmin) {
-        mmin = m[i];
-        which = i;
-      }
-    const double limit = 2.0 * std::sqrt(0.5 * mmin / model_.settings().stiffness);
-    rep.fraction = settings_.time_step / limit;
-    os << "time step " << settings_.time_step << " s is " << 100 * rep.fraction
-       << " % of the stability limit 2 sqrt(m*/k_n) = " << limit << " s of particle " << store_.id()[which]
-       << " (radius " << r[which] << " m)";
-  } else {
-    rep.fraction = settings_.time_step / best;
-    os << "time step " << settings_.time_step << " s is " << 100 * rep.fraction << " % of the Rayleigh time "
-       << best << " s of particle " << rep.critical_id << " (radius " << rep.critical_radius << " m, material '"
-       << rep.critical_material << "')";
+  // Each normal model has its own limit (the constructor refused values outside the enum).
+  switch (model_.settings().normal) {
+    case NormalModel::Linear: {
+      // Velocity Verlet is stable for dt < 2/omega, omega = sqrt(k/m*); the lightest
+      // particle against an equal one (m* = m/2) is the stiffest oscillator.
+      double mmin = std::numeric_limits<double>::infinity();
+      for (std::size_t i = 0; i < store_.size(); ++i)
+        if (m[i] < mmin) {
+          mmin = m[i];
+          which = i;
+        }
+      const double limit = 2.0 * std::sqrt(0.5 * mmin / model_.settings().stiffness);
+      rep.fraction = settings_.time_step / limit;
+      os << "time step " << settings_.time_step << " s is " << 100 * rep.fraction
+         << " % of the stability limit 2 sqrt(m*/k_n) = " << limit << " s of particle " << store_.id()[which]
+         << " (radius " << r[which] << " m)";
+      break;
+    }
+    case NormalModel::Hertz:
+      rep.fraction = settings_.time_step / best;
+      os << "time step " << settings_.time_step << " s is " << 100 * rep.fraction << " % of the Rayleigh time "
+         << best << " s of particle " << rep.critical_id << " (radius " << rep.critical_radius << " m, material '"
+         << rep.critical_material << "')";
+      break;
   }
   rep.warn = rep.fraction > 0.2;
   rep.unstable = rep.fraction > 1.0;

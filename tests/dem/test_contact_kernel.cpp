@@ -88,7 +88,9 @@ TEST_CASE("linear spring-dashpot", "[dem][contact]") {
   ContactKernel<NormalModel::Linear, TangentialModel::History, RollingModel::None>::evaluate(m.pair(0, 0), s, g, 0.0,
                                                                                               h, out);
   CHECK(out.normal_force == Approx(1e4 * 1e-5 + 2 * damping_ratio(0.7) * std::sqrt(1e4 * 1e-5) * 0.1).epsilon(1e-13));
-  CHECK_THROWS_AS(model(ContactSettings{NormalModel::Linear}, 0.5, 0.5), std::invalid_argument);
+  ContactSettings no_stiffness;
+  no_stiffness.normal = NormalModel::Linear;
+  CHECK_THROWS_AS(model(no_stiffness, 0.5, 0.5), std::invalid_argument);
 }
 
 TEST_CASE("tangential spring: sticking, Coulomb limit, unloading", "[dem][contact]") {
@@ -242,7 +244,7 @@ TEST_CASE("the vectorised batch kernel gives the scalar kernel's bits", "[dem][c
       batch.sz[k] = spring[2];
       batch.youngs[k] = c.youngs;
       batch.shear[k] = c.shear;
-      batch.damping[k] = c.hertz_damping;
+      batch.damping[k] = c.damping;
       batch.ratio[k] = c.tangential_damping_ratio;
       batch.friction[k] = c.friction;
       // The same contact as the force loop hands it to the scalar kernel.

@@ -10,6 +10,7 @@
 
 #include "core/log.hpp"
 #include "dem/analysis.hpp"
+#include "dem/input_schema.hpp"
 #include "dem/insertion.hpp"
 #include "dem/system.hpp"
 #include "dem/thermal.hpp"
@@ -58,117 +59,6 @@ std::shared_ptr<Schema> interaction_schema() {
   return s;
 }
 
-std::shared_ptr<Schema> contact_schema() {
-  auto s = std::make_shared<Schema>();
-  s->choice("normal", dem::normal_model_names(), "normal force: hertz (damping after Tsuji) or linear spring-dashpot")
-      .defaults("hertz");
-  s->choice("tangential", dem::tangential_model_names(), "tangential force: history (Mindlin spring, Coulomb limit) or none")
-      .defaults("history");
-  s->choice("rolling", dem::rolling_model_names(), "rolling resistance: none, constant_torque or epsd").defaults("none");
-  s->quantity("rolling_damping", "1", "viscous damping ratio eta_r of the epsd rolling model").defaults("0").min(0.0);
-  s->boolean("limit_force", "clip the normal force at zero (no viscous pull at the end of a contact)").defaults("false");
-  s->quantity("stiffness", "N/m", "normal spring of the linear model").positive();
-  s->quantity("tangential_stiffness_ratio", "1", "k_t / k_n of the linear model").defaults("0.2857142857142857").positive();
-  return s;
-}
-
-void add_motion(Schema& s) {
-  s.vector("velocity", "m/s", "translation velocity of the wall").size(3);
-  s.vector("angular_velocity", "rad/s", "angular velocity of the wall about the axis through 'centre'").size(3);
-  s.vector("rotation_centre", "m", "a point on the rotation axis at t = 0 (default: the origin)").size(3);
-}
-
-std::shared_ptr<Schema> wall_schema(const std::string& type) {
-  auto s = std::make_shared<Schema>();
-  s->choice("type", {"plane", "box", "rectangle", "cylinder", "mesh"}, "wall kind").required();
-  s->string("material", "material of the wall (default: the first material)");
-  s->string("name", "name for messages");
-  if (type == "plane") {
-    s->vector("point", "m", "a point of the plane").required().size(3);
-    s->vector("normal", "1", "normal towards the particles").required().size(3);
-  } else if (type == "box") {
-    s->vector("min", "m", "lower corner").required().size(3);
-    s->vector("max", "m", "upper corner").required().size(3);
-  } else if (type == "rectangle") {
-    s->vector("centre", "m", "centre of the rectangle").required().size(3);
-    s->vector("normal", "1", "normal of the rectangle").required().size(3);
-    s->vector("u", "1", "direction of the first pair of edges").required().size(3);
-    s->vector("half_sizes", "m", "half lengths along u and normal x u").required().size(2).positive();
-  } else if (type == "cylinder") {
-    s->vector("point", "m", "a point on the axis").required().size(3);
-    s->vector("axis", "1", "axis direction").required().size(3);
-    s->quantity("radius", "m", "radius").required().positive();
-    s->choice("side", {"inside", "outside"}, "where the particles are").defaults("inside");
-    s->vector("length", "m", "axial range [s0, s1] from 'point' (default: infinite)").size(2);
-  } else if (type == "mesh") {
-    s->string("file", "STL file (ASCII or binary), relative to the flowsheet").required();
-    s->quantity("scale", "1", "factor from the file's coordinates to metres").defaults("1").positive();
-  }
-  add_motion(*s);
-  return s;
-}
-
-std::shared_ptr<Schema> region_schema() {
-  auto s = std::make_shared<Schema>();
-  s->choice("shape", {"box", "cylinder"}, "region shape").defaults("box");
-  s->vector("min", "m", "box: lower corner").size(3);
-  s->vector("max", "m", "box: upper corner").size(3);
-  s->vector("point", "m", "cylinder: a point on the axis").size(3);
-  s->vector("axis", "1", "cylinder: axis direction").size(3);
-  s->quantity("radius", "m", "cylinder: radius").positive();
-  s->vector("length", "m", "cylinder: axial range [s0, s1] from 'point'").size(2);
-  return s;
-}
-
-std::shared_ptr<Schema> diameter_schema() {
-  auto s = std::make_shared<Schema>();
-  s->choice("distribution", {"constant", "uniform", "normal", "lognormal", "discrete"}, "size distribution (by number)")
-      .defaults("constant");
-  s->quantity("value", "m", "constant: the diameter").positive();
-  s->quantity("min", "m", "uniform: lower bound; normal, lognormal: truncation").positive();
-  s->quantity("max", "m", "uniform: upper bound; normal, lognormal: truncation").positive();
-  s->quantity("mean", "m", "normal, lognormal: mean diameter").positive();
-  s->quantity("std", "m", "normal, lognormal: standard deviation of the diameter").min(0.0);
-  s->vector("diameters", "m", "discrete: the diameters").positive();
-  s->vector("fractions", "1", "discrete: number fractions (normalised)").min(0.0);
-  return s;
-}
-
-std::shared_ptr<Schema> insertion_schema(const std::string& type) {
-  auto s = std::make_shared<Schema>();
-  s->choice("type", {"random", "lattice", "list", "inflow"}, "insertion kind").required();
-  s->any("diameter", "a diameter (3 mm) or a size distribution {distribution: normal, mean: .., std: .., min: .., max: ..}")
-      .required();
-  s->string("material", "material of the particles (default: the first material)");
-  s->vector("velocity", "m/s", "initial velocity").defaults("[0, 0, 0]").size(3);
-  s->vector("angular_velocity", "rad/s", "initial angular velocity").defaults("[0, 0, 0]").size(3);
-  s->integer("seed", "random seed (sizes and positions)").defaults("1").min(0);
-  s->quantity("temperature", "K", "initial temperature of these particles (thermal DEM)").positive();
-  if (type == "random") {
-    s->integer("count", "number of particles").required().min(1);
-    s->map("region", "where the centres go: {min, max} or {shape: cylinder, point, axis, radius, length}")
-        .required()
-        .with(region_schema());
-    s->integer("attempts", "failed candidates in a row before giving up").defaults("10000").min(1);
-  } else if (type == "lattice") {
-    s->map("region", "the region filled by the lattice").required().with(region_schema());
-    s->quantity("spacing", "m", "distance of lattice neighbours").required().positive();
-    s->integer("count", "at most this many particles (0: as many as fit)").defaults("0").min(0);
-  } else if (type == "inflow") {
-    s->map("region", "where new particles appear (a thin box over an inlet face, say)").required().with(region_schema());
-    s->quantity("rate", "1/s", "particles inserted per second").required().positive();
-    s->quantity("start", "s", "when the inflow starts").defaults("0").min(0.0);
-    s->quantity("end", "s", "when it stops (default: never)").positive();
-    s->integer("every", "DEM steps between insertions").defaults("100").min(1);
-    s->integer("attempts", "failed candidates in a row before an insertion gives up").defaults("1000").min(1);
-  } else if (type == "list") {
-    s->list("positions", "centres [[x, y, z], ...]").required();
-    s->list("velocities", "one initial velocity per particle (instead of 'velocity')");
-    s->list("angular_velocities", "one initial angular velocity per particle");
-  }
-  return s;
-}
-
 std::shared_ptr<Schema> bed_schema() {
   auto neighbour = std::make_shared<Schema>();
   neighbour->quantity("skin", "m", "Verlet skin (default: 20 % of the largest radius)").positive();
@@ -184,7 +74,7 @@ std::shared_ptr<Schema> bed_schema() {
       .positive();
   s->vector("gravity", "m/s2", "gravitational acceleration").defaults("[0, 0, -9.81]").size(3);
   s->map("domain", "particles outside this box are removed and reported").with(box);
-  s->map("contact", "the contact model, composed from sub-models").with(contact_schema());
+  s->map("contact", "the contact model, composed from registered sub-models").with(dem::contact_schema());
   s->map("materials", "materials by name: {name: {density, youngs_modulus, poisson_ratio, restitution, friction, "
                       "rolling_friction}}")
       .required();
@@ -235,69 +125,6 @@ int material_index(const dem::MaterialTable& mats, const Parameters& p, const st
   return *m;
 }
 
-dem::SizeDistribution parse_diameter(const Config& node) {
-  dem::SizeDistribution d;
-  if (node.is_scalar()) {
-    d.value = node.quantity("m");
-    if (!(d.value > 0.0)) node.fail("the diameter must be positive");
-    return d;
-  }
-  Parameters p(diameter_schema(), node);
-  const std::string kind = p.string("distribution");
-  auto need = [&](const char* key) {
-    if (!p.given(key)) p.fail("distribution", "distribution '" + kind + "' needs '" + key + "'");
-    return p.quantity(key);
-  };
-  if (kind == "constant") {
-    d.value = need("value");
-  } else if (kind == "uniform") {
-    d.kind = dem::SizeDistributionKind::Uniform;
-    d.min = need("min");
-    d.max = need("max");
-  } else if (kind == "normal" || kind == "lognormal") {
-    d.kind = kind == "normal" ? dem::SizeDistributionKind::Normal : dem::SizeDistributionKind::LogNormal;
-    d.mean = need("mean");
-    d.std = need("std");
-    if (p.given("min")) d.min = p.quantity("min");
-    if (p.given("max")) d.max = p.quantity("max");
-  } else {
-    d.kind = dem::SizeDistributionKind::Discrete;
-    if (!p.given("diameters") || !p.given("fractions"))
-      p.fail("distribution", "distribution 'discrete' needs 'diameters' and 'fractions'");
-    d.diameters = p.vector("diameters");
-    d.fractions = p.vector("fractions");
-  }
-  try {
-    d.check();
-  } catch (const std::invalid_argument& e) {
-    node.fail(e.what());
-  }
-  return d;
-}
-
-dem::Region parse_region(const Parameters& p) {
-  dem::Region r;
-  if (p.string("shape") == "box") {
-    if (!p.given("min") || !p.given("max")) p.fail("shape", "a box region needs 'min' and 'max'");
-    r.lo = vec3(p.vector("min"));
-    r.hi = vec3(p.vector("max"));
-    if (!(r.lo.x < r.hi.x && r.lo.y < r.hi.y && r.lo.z < r.hi.z)) p.fail("max", "a box needs min < max in x, y and z");
-  } else {
-    r.shape = dem::Region::Shape::Cylinder;
-    for (const char* k : {"point", "axis", "radius", "length"})
-      if (!p.given(k)) p.fail("shape", std::string("a cylinder region needs '") + k + "'");
-    r.point = vec3(p.vector("point"));
-    r.axis = vec3(p.vector("axis"));
-    if (!(dem::norm(r.axis) > 0.0)) p.fail("axis", "the axis must not be zero");
-    r.radius = p.quantity("radius");
-    const auto len = p.vector("length");
-    r.s0 = len[0];
-    r.s1 = len[1];
-    if (!(r.s0 < r.s1)) p.fail("length", "the axial range must increase");
-  }
-  return r;
-}
-
 Vec3 parse_vec3_item(const Config& node, const std::string& unit, const std::string& what) {
   const auto v = node.quantity_vector(unit);
   if (v.size() != 3) node.fail(what + " needs 3 components");
@@ -310,7 +137,7 @@ class ParticleBed final : public Component {
  public:
   ParticleBed(const Parameters& p, const BuildContext& ctx) : Component(ctx.name) {
     dem::MaterialTable mats = parse_materials(p);
-    dem::ContactSettings contact = parse_contact(p);
+    dem::ContactSettings contact = dem::parse_contact(p.node("contact"));
     dem::SystemSettings settings;
     settings.name = ctx.name;
     settings.gravity = vec3(p.vector("gravity"));
@@ -618,34 +445,16 @@ class ParticleBed final : public Component {
     return mats;
   }
 
-  static dem::ContactSettings parse_contact(const Parameters& p) {
-    const Parameters c = p.nested("contact");
-    dem::ContactSettings s;
-    s.normal = *dem::parse_normal_model(c.string("normal"));
-    s.tangential = *dem::parse_tangential_model(c.string("tangential"));
-    s.rolling = *dem::parse_rolling_model(c.string("rolling"));
-    s.rolling_damping = c.quantity("rolling_damping");
-    s.limit_force = c.boolean("limit_force");
-    s.tangential_stiffness_ratio = c.quantity("tangential_stiffness_ratio");
-    if (s.normal == dem::NormalModel::Linear) {
-      if (!c.given("stiffness")) c.fail("normal", "the linear model needs 'stiffness' (N/m)");
-      s.stiffness = c.quantity("stiffness");
-    } else if (c.given("stiffness")) {
-      c.fail("stiffness", "'stiffness' belongs to the linear model; Hertz takes its stiffness from the materials");
-    }
-    return s;
-  }
-
   void add_walls(const Config& list) {
     if (!list.is_sequence()) list.fail("'walls' must be a list");
     for (std::size_t k = 0; k < list.size(); ++k) {
       const Config item = list[k];
-      if (!item.is_map() || !item.has("type")) item.fail("a wall needs a 'type' (plane, box, rectangle, cylinder, mesh)");
+      const auto& kinds = dem::wall_types();
+      if (!item.is_map() || !item.has("type")) item.fail("a wall needs a 'type' (" + join(kinds, ", ") + ")");
       const std::string type = item["type"].scalar();
-      const std::vector<std::string> kinds{"plane", "box", "rectangle", "cylinder", "mesh"};
       if (std::find(kinds.begin(), kinds.end(), type) == kinds.end())
         item["type"].fail("unknown wall type '" + type + "'; " + suggest(type, kinds));
-      const Parameters w(wall_schema(type), item);
+      const Parameters w(dem::wall_schema(type), item);
       const int material = material_index(system_->materials(), w, "material");
       dem::WallMotion motion;
       if (w.given("velocity")) motion.velocity = vec3(w.vector("velocity"));
@@ -694,14 +503,14 @@ class ParticleBed final : public Component {
     if (!list.is_sequence() || list.size() == 0) list.fail("'insertion' needs at least one entry");
     for (std::size_t k = 0; k < list.size(); ++k) {
       const Config item = list[k];
-      if (!item.is_map() || !item.has("type")) item.fail("an insertion needs a 'type' (random, lattice, list, inflow)");
+      const auto& kinds = dem::insertion_types();
+      if (!item.is_map() || !item.has("type")) item.fail("an insertion needs a 'type' (" + join(kinds, ", ") + ")");
       const std::string type = item["type"].scalar();
-      const std::vector<std::string> kinds{"random", "lattice", "list", "inflow"};
       if (std::find(kinds.begin(), kinds.end(), type) == kinds.end())
         item["type"].fail("unknown insertion type '" + type + "'; " + suggest(type, kinds));
-      const Parameters q(insertion_schema(type), item);
+      const Parameters q(dem::insertion_schema(type), item);
       dem::InsertionSpec spec;
-      spec.diameter = parse_diameter(q.node("diameter"));
+      spec.diameter = dem::parse_diameter(q.node("diameter"));
       spec.material = material_index(system_->materials(), q, "material");
       spec.velocity = vec3(q.vector("velocity"));
       spec.angular_velocity = vec3(q.vector("angular_velocity"));
@@ -709,7 +518,7 @@ class ParticleBed final : public Component {
       const std::size_t first = system_->particles().size();
       if (q.given("temperature") && !thermal_) q.fail("temperature", "particle temperatures need the 'thermal' block");
       if (type == "random") {
-        const auto region = parse_region(q.nested("region"));
+        const auto region = dem::parse_region(q.nested("region"));
         const auto count = static_cast<std::size_t>(q.integer("count"));
         const std::size_t done = dem::insert_random(*system_, region, count, spec, rng,
                                                     static_cast<std::size_t>(q.integer("attempts")));
@@ -721,7 +530,7 @@ class ParticleBed final : public Component {
                               " % of it; random insertion jams near 30-40 %): enlarge the region or insert fewer");
         }
       } else if (type == "lattice") {
-        const auto region = parse_region(q.nested("region"));
+        const auto region = dem::parse_region(q.nested("region"));
         try {
           dem::insert_lattice(*system_, region, q.quantity("spacing"), static_cast<std::size_t>(q.integer("count")),
                               spec, rng);
@@ -730,7 +539,7 @@ class ParticleBed final : public Component {
         }
       } else if (type == "inflow") {
         Inflow f;
-        f.region = parse_region(q.nested("region"));
+        f.region = dem::parse_region(q.nested("region"));
         f.spec = spec;
         f.rate = q.quantity("rate");
         f.start = q.quantity("start");
@@ -813,9 +622,12 @@ class ParticleBed final : public Component {
     if (system_->particles().empty()) return;  // checked when the first inflowing particles arrive
     dem::TimeStepReport rep = system_->time_step_report();
     if (!p.given("time_step")) {
-      const bool linear = system_->contact_model().settings().normal == dem::NormalModel::Linear;
       // Hertz: 10 % of the Rayleigh time; linear: 1/50 of the contact time pi sqrt(m*/k).
-      const double dt = linear ? system_->time_step() / rep.fraction * (std::numbers::pi / 2) / 50 : 0.1 * rep.rayleigh_time;
+      double dt = 0.0;
+      switch (system_->contact_model().settings().normal) {
+        case dem::NormalModel::Hertz: dt = 0.1 * rep.rayleigh_time; break;
+        case dem::NormalModel::Linear: dt = system_->time_step() / rep.fraction * (std::numbers::pi / 2) / 50; break;
+      }
       system_->set_time_step(dt);
       rep = system_->time_step_report();
     }

@@ -1,0 +1,10 @@
+# expect: unknown tangential 'histroy'; did you mean 'history'? valid: 'history', 'none'
+# at: 8:27
+flowsheet: bad
+time: {end: 1 ms}
+components:
+  bed:
+    type: particles/bed
+    contact: {tangential: histroy}
+    materials: {glass: {density: 2500 kg/m3, youngs_modulus: 5 MPa, poisson_ratio: 0.45}}
+    insertion: [{type: list, positions: [[0, 0, 0]], diameter: 3 mm, material: glass}]
