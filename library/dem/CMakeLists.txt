@@ -17,7 +17,8 @@ add_library(xdem_dem STATIC
   thermal.cpp
   contact_batch.cpp)
 target_include_directories(xdem_dem PUBLIC ${PROJECT_SOURCE_DIR}/library)
-target_link_libraries(xdem_dem PUBLIC xdem_core xdem_io OpenMP::OpenMP_CXX PRIVATE xdem_warnings)
+# Checkpoints go through core/state_archive.hpp: the engine never links io (HDF5, VTK).
+target_link_libraries(xdem_dem PUBLIC xdem_core OpenMP::OpenMP_CXX PRIVATE xdem_warnings)
 # The kernels never read errno nor floating-point exception flags: without errno std::sqrt
 # is one instruction (no test and branch to the library call), and without trapping math
 # the batch kernel's selects may evaluate both sides, so it vectorises (contact_batch.hpp).

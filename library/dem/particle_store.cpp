@@ -5,7 +5,6 @@
 #include <stdexcept>
 
 #include "core/error.hpp"
-#include "io/checkpoint.hpp"
 
 namespace xdem::dem {
 namespace {
@@ -32,13 +31,13 @@ void remove_flagged(std::vector<T>& a, const std::vector<std::uint8_t>& flags, s
   a.resize(w * stride);
 }
 
-std::vector<io::Vec3> to_io(const std::vector<Vec3>& a) {
-  std::vector<io::Vec3> out(a.size());
+std::vector<StateVec3> to_io(const std::vector<Vec3>& a) {
+  std::vector<StateVec3> out(a.size());
   for (std::size_t i = 0; i < a.size(); ++i) out[i] = a[i].array();
   return out;
 }
 
-std::vector<Vec3> from_io(const std::vector<io::Vec3>& a) {
+std::vector<Vec3> from_io(const std::vector<StateVec3>& a) {
   std::vector<Vec3> out(a.size());
   for (std::size_t i = 0; i < a.size(); ++i) out[i] = Vec3(a[i]);
   return out;
@@ -134,7 +133,7 @@ std::optional<FieldId> ParticleStore::find_field(const std::string& name) const 
   return std::nullopt;
 }
 
-void ParticleStore::save(io::CheckpointWriter& out, const std::string& group) const {
+void ParticleStore::save(StateWriter& out, const std::string& group) const {
   const std::string g = group + "/";
   out.write(g + "position", to_io(x_));
   out.write(g + "velocity", to_io(v_));
@@ -153,7 +152,7 @@ void ParticleStore::save(io::CheckpointWriter& out, const std::string& group) co
   for (const auto& f : fields_) out.write(g + "fields/" + f.name, f.values);
 }
 
-void ParticleStore::restore(const io::CheckpointReader& in, const std::string& group) {
+void ParticleStore::restore(const StateReader& in, const std::string& group) {
   const std::string g = group + "/";
   const SourceLocation where{in.path(), 0, 0};
   auto x = from_io(in.read_vec3s(g + "position"));

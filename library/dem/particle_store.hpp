@@ -19,12 +19,8 @@
 #include <string>
 #include <vector>
 
+#include "core/state_archive.hpp"
 #include "dem/vec3.hpp"
-
-namespace xdem::io {
-class CheckpointWriter;
-class CheckpointReader;
-}  // namespace xdem::io
 
 namespace xdem::dem {
 
@@ -110,11 +106,11 @@ class ParticleStore {
   std::size_t field_count() const { return fields_.size(); }
 
   // Complete state (all arrays in storage order, extra fields by name, next id).
-  void save(io::CheckpointWriter& out, const std::string& group) const;
+  void save(StateWriter& out, const std::string& group) const;
   // Replaces the contents. Extra fields must have been added (by their modules) before;
   // a field in the file that nobody requested, or a requested field missing in the
   // file, is an InputError naming it.
-  void restore(const io::CheckpointReader& in, const std::string& group);
+  void restore(const StateReader& in, const std::string& group);
 
  private:
   struct Field {

@@ -14,7 +14,6 @@
 #include "core/log.hpp"
 #include "dem/contact_batch.hpp"
 #include "dem/contact_force.hpp"
-#include "io/checkpoint.hpp"
 
 namespace xdem::dem {
 namespace {
@@ -53,7 +52,7 @@ bool any_nonzero(const double* h, std::size_t n) {
 
 // A keyed table in a checkpoint group: first and second key halves and the key-major
 // values, sorted by key (the file does not depend on hashing, list order or threads).
-void write_table(io::CheckpointWriter& out, const std::string& name, const HistoryTable& table) {
+void write_table(StateWriter& out, const std::string& name, const HistoryTable& table) {
   std::vector<std::uint64_t> keys;
   std::vector<double> values;
   table.sorted(keys, values);
@@ -67,7 +66,7 @@ void write_table(io::CheckpointWriter& out, const std::string& name, const Histo
   out.write(name + "/values", values);
 }
 
-void read_table(const io::CheckpointReader& in, const std::string& name, std::size_t stride, HistoryTable& table) {
+void read_table(const StateReader& in, const std::string& name, std::size_t stride, HistoryTable& table) {
   const auto a = in.read_ints(name + "/first");
   const auto b = in.read_ints(name + "/second");
   const auto values = in.read_doubles(name + "/values");
@@ -977,7 +976,7 @@ std::vector<double> System::wall_history(std::int64_t id, std::size_t wall, std:
 
 // ------------------------------------------------------------------ checkpoints
 
-void System::save(io::CheckpointWriter& out, const std::string& group) const {
+void System::save(StateWriter& out, const std::string& group) const {
   if (!forces_valid_) throw std::logic_error("DEM checkpoint before the first step");
   const std::string g = group + "/";
   store_.save(out, g + "particles");
@@ -988,7 +987,7 @@ void System::save(io::CheckpointWriter& out, const std::string& group) const {
   out.write_scalar(g + "t_ref", t_ref_);
   out.write_int(g + "builds_since_sort", builds_since_sort_);
   out.write_int(g + "builds", times_.builds);
-  std::vector<io::Vec3> xr(x_ref_.size());
+  std::vector<StateVec3> xr(x_ref_.size());
   for (std::size_t i = 0; i < x_ref_.size(); ++i) xr[i] = x_ref_[i].array();
   out.write(g + "x_ref", xr);
   HistoryTable pt, wt;
@@ -1009,7 +1008,7 @@ void System::save(io::CheckpointWriter& out, const std::string& group) const {
   out.write_int(g + "lost_total", static_cast<std::int64_t>(lost_total_));
   std::vector<std::int64_t> lost_id;
   std::vector<double> lost_t;
-  std::vector<io::Vec3> lost_x;
+  std::vector<StateVec3> lost_x;
   for (const auto& p : lost_) {
     lost_id.push_back(p.id);
     lost_t.push_back(p.time);
@@ -1020,7 +1019,7 @@ void System::save(io::CheckpointWriter& out, const std::string& group) const {
   out.write(g + "lost/position", lost_x);
 }
 
-void System::restore(const io::CheckpointReader& in, const std::string& group) {
+void System::restore(const StateReader& in, const std::string& group) {
   const std::string g = group + "/";
   const SourceLocation where{in.path(), 0, 0};
   const auto s = static_cast<std::size_t>(in.read_int(g + "history_size"));

@@ -38,17 +38,13 @@
 #include <string>
 #include <vector>
 
+#include "core/state_archive.hpp"
 #include "dem/contact_history.hpp"
 #include "dem/contact_model.hpp"
 #include "dem/material.hpp"
 #include "dem/neighbour_search.hpp"
 #include "dem/particle_store.hpp"
 #include "dem/walls.hpp"
-
-namespace xdem::io {
-class CheckpointWriter;
-class CheckpointReader;
-}  // namespace xdem::io
 
 namespace xdem::dem {
 
@@ -201,8 +197,8 @@ class System {
   std::vector<double> wall_history(std::int64_t id, std::size_t wall, std::size_t element = 0) const;
 
   // ---- checkpoints: complete state for a bit-for-bit restart
-  void save(io::CheckpointWriter& out, const std::string& group) const;
-  void restore(const io::CheckpointReader& in, const std::string& group);
+  void save(StateWriter& out, const std::string& group) const;
+  void restore(const StateReader& in, const std::string& group);
 
  private:
   struct WallContact {

@@ -17,6 +17,9 @@
 // std::invalid_argument / std::logic_error. HDF5's own printing of its error stack is
 // switched off; its innermost message is appended to ours instead. HDF5 (serial build)
 // is not thread-safe: use checkpoints from one thread at a time.
+//
+// Both classes implement the engine's state interfaces (core/state_archive.hpp), through
+// which the modules save and restore themselves without knowing about HDF5.
 #pragma once
 
 #include <array>
@@ -24,14 +27,16 @@
 #include <string>
 #include <vector>
 
+#include "core/state_archive.hpp"
+
 namespace xdem::io {
 
-using Vec3 = std::array<double, 3>;
+using Vec3 = StateVec3;
 
-class CheckpointWriter {
+class CheckpointWriter : public StateWriter {
  public:
   explicit CheckpointWriter(std::string path);
-  ~CheckpointWriter();
+  ~CheckpointWriter() override;
   CheckpointWriter(CheckpointWriter&& other) noexcept;
   CheckpointWriter& operator=(CheckpointWriter&&) = delete;
   CheckpointWriter(const CheckpointWriter&) = delete;
@@ -39,17 +44,17 @@ class CheckpointWriter {
 
   // Names are '/'-separated paths ("components/ice/temperature"); a leading '/' is
   // optional; empty components are refused. Each name can be written once.
-  void write(const std::string& name, const std::vector<double>& values);        // 1-D, N
-  void write(const std::string& name, const std::vector<std::int64_t>& values);  // 1-D, N
-  void write(const std::string& name, const std::vector<Vec3>& values);          // 2-D, N x 3
-  void write_scalar(const std::string& name, double value);                      // scalar
-  void write_int(const std::string& name, std::int64_t value);                   // scalar
-  void write_string(const std::string& name, const std::string& value);  // no '\0' inside
+  void write(const std::string& name, const std::vector<double>& values) override;        // 1-D, N
+  void write(const std::string& name, const std::vector<std::int64_t>& values) override;  // 1-D, N
+  void write(const std::string& name, const std::vector<Vec3>& values) override;          // 2-D, N x 3
+  void write_scalar(const std::string& name, double value) override;                      // scalar
+  void write_int(const std::string& name, std::int64_t value) override;                   // scalar
+  void write_string(const std::string& name, const std::string& value) override;  // no '\0' inside
 
   // Closes the file, syncs it to disk and renames it to path(). Further writes throw.
   void close();
 
-  const std::string& path() const { return path_; }
+  const std::string& path() const override { return path_; }
 
  private:
   // hid_t is std::int64_t (checked in the .cpp), so hdf5.h stays out of this header.
@@ -61,30 +66,30 @@ class CheckpointWriter {
   std::int64_t file_ = -1;  // hid_t of the open "<path>.tmp"; -1 once closed
 };
 
-class CheckpointReader {
+class CheckpointReader : public StateReader {
  public:
   explicit CheckpointReader(std::string path);
-  ~CheckpointReader();
+  ~CheckpointReader() override;
   CheckpointReader(CheckpointReader&& other) noexcept;
   CheckpointReader& operator=(CheckpointReader&&) = delete;
   CheckpointReader(const CheckpointReader&) = delete;
   CheckpointReader& operator=(const CheckpointReader&) = delete;
 
-  bool has(const std::string& name) const;       // a dataset or group of that name exists
-  bool is_group(const std::string& name) const;  // exists and is a group ("" or "/" = root)
+  bool has(const std::string& name) const override;       // a dataset or group of that name exists
+  bool is_group(const std::string& name) const override;  // exists and is a group ("" or "/" = root)
   // Names (not paths) of the members of a group, sorted; InputError if it is not a group.
-  std::vector<std::string> children(const std::string& group = "/") const;
+  std::vector<std::string> children(const std::string& group = "/") const override;
 
   // Each requires the stored type and shape it names (1-D for vectors, N x 3 for Vec3,
   // a scalar dataspace for the single values); anything else is an InputError.
-  std::vector<double> read_doubles(const std::string& name) const;     // 8-byte floats
-  std::vector<std::int64_t> read_ints(const std::string& name) const;  // integers fitting int64
-  std::vector<Vec3> read_vec3s(const std::string& name) const;
-  double read_scalar(const std::string& name) const;
-  std::int64_t read_int(const std::string& name) const;
-  std::string read_string(const std::string& name) const;  // fixed or variable length
+  std::vector<double> read_doubles(const std::string& name) const override;     // 8-byte floats
+  std::vector<std::int64_t> read_ints(const std::string& name) const override;  // integers fitting int64
+  std::vector<Vec3> read_vec3s(const std::string& name) const override;
+  double read_scalar(const std::string& name) const override;
+  std::int64_t read_int(const std::string& name) const override;
+  std::string read_string(const std::string& name) const override;  // fixed or variable length
 
-  const std::string& path() const { return path_; }
+  const std::string& path() const override { return path_; }
 
  private:
   std::string path_;
