@@ -11,6 +11,11 @@ add_library(xdem_dem STATIC
   walls.cpp
   neighbour_search.cpp
   system.cpp
+  integration.cpp
+  contact_graph.cpp
+  contact_forces.cpp
+  diagnostics.cpp
+  system_checkpoint.cpp
   hertz_theory.cpp
   insertion.cpp
   analysis.cpp

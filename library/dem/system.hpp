@@ -21,6 +21,10 @@
 // box are removed at the next neighbour build, counted, logged with id, position and
 // time, and kept in lost_particles().
 //
+// The implementation is split by concern: system.cpp (building), integration.cpp,
+// contact_graph.cpp (neighbour lists with their history and contact fields),
+// contact_forces.cpp, diagnostics.cpp and system_checkpoint.cpp.
+//
 // This is the library behind `particles/bed` (components/particles/bed), where a user writes
 //   time_step: 1e-5 s
 //   gravity: [0, 0, -9.81 m/s2]
