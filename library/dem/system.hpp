@@ -21,6 +21,10 @@
 // box are removed at the next neighbour build, counted, logged with id, position and
 // time, and kept in lost_particles().
 //
+// The implementation is split by concern: system.cpp (building), integration.cpp,
+// contact_graph.cpp (neighbour lists with their history and contact fields),
+// contact_forces.cpp, diagnostics.cpp and system_checkpoint.cpp.
+//
 // This is the library behind `particles/bed` (components/particles/bed), where a user writes
 //   time_step: 1e-5 s
 //   gravity: [0, 0, -9.81 m/s2]
@@ -38,17 +42,13 @@
 #include <string>
 #include <vector>
 
+#include "core/state_archive.hpp"
 #include "dem/contact_history.hpp"
 #include "dem/contact_model.hpp"
 #include "dem/material.hpp"
 #include "dem/neighbour_search.hpp"
 #include "dem/particle_store.hpp"
 #include "dem/walls.hpp"
-
-namespace xdem::io {
-class CheckpointWriter;
-class CheckpointReader;
-}  // namespace xdem::io
 
 namespace xdem::dem {
 
@@ -201,8 +201,8 @@ class System {
   std::vector<double> wall_history(std::int64_t id, std::size_t wall, std::size_t element = 0) const;
 
   // ---- checkpoints: complete state for a bit-for-bit restart
-  void save(io::CheckpointWriter& out, const std::string& group) const;
-  void restore(const io::CheckpointReader& in, const std::string& group);
+  void save(StateWriter& out, const std::string& group) const;
+  void restore(const StateReader& in, const std::string& group);
 
  private:
   struct WallContact {

@@ -1,0 +1,79 @@
+#include "flowsheet/particle_surroundings.hpp"
+
+#include <cmath>
+
+#include "thermo/fluid.hpp"
+
+namespace xdem::flowsheet {
+
+std::shared_ptr<Schema> HeatTransferModel::schema() {
+  auto names = particle::correlation_names();
+  names.emplace_back("constant");
+  auto ht = std::make_shared<Schema>();
+  ht->choice("correlation", names,
+             "Nusselt correlation: ranz_marshall, whitaker (sphere), wakao_kaguei, gunn (sphere in a packed or "
+             "fluidised bed; the stream velocity is the superficial one), churchill_bernstein (cylinder), "
+             "flat_plate, or constant (give alpha)")
+      .defaults("ranz_marshall");
+  ht->quantity("void_fraction", "1", "bed void fraction for correlation: gunn").defaults("0.4").positive().max(1.0);
+  ht->quantity("alpha", "W/(m2 K)", "heat transfer coefficient for correlation: constant").min(0.0);
+  return ht;
+}
+
+HeatTransferModel HeatTransferModel::parse(const Parameters& ht) {
+  HeatTransferModel m;
+  if (ht.string("correlation") == "constant") {
+    if (!ht.given("alpha")) ht.fail("correlation", "correlation 'constant' needs 'alpha'");
+    m.alpha = ht.quantity("alpha");
+  } else {
+    if (ht.given("alpha")) ht.fail("alpha", "'alpha' is only used with correlation: constant");
+    m.correlation = *particle::parse_correlation(ht.string("correlation"));
+  }
+  m.void_fraction = ht.quantity("void_fraction");
+  if (ht.given("void_fraction") && m.correlation != particle::NusseltCorrelation::Gunn)
+    ht.fail("void_fraction", "'void_fraction' is only used with correlation: gunn");
+  return m;
+}
+
+void sample_surroundings(const SurroundingsData& surroundings, std::span<const Position> positions,
+                         std::span<const std::array<double, 3>> velocities, std::span<const double> radii,
+                         std::span<const double> surface_temperature, const HeatTransferModel& model,
+                         particle::ParticleEnvironment& env, std::vector<FluidSample>& samples) {
+  const std::size_t n = positions.size();
+  env.resize(n);
+  samples.resize(n);
+  env.species = surroundings.species();
+  env.mole_fraction.resize(n * env.species.size());
+  surroundings.sample(positions, samples, env.mole_fraction);
+  env.fluid = &surroundings.fluid();
+  for (std::size_t p = 0; p < n; ++p) {
+    const FluidSample& f = samples[p];
+    env.temperature[p] = f.temperature;
+    env.pressure[p] = f.pressure;
+    env.radiation_temperature[p] = f.radiation_temperature;
+    double u2 = 0.0;
+    for (int k = 0; k < 3; ++k) {
+      const double u = f.velocity[k] - (velocities.empty() ? 0.0 : velocities[p][k]);
+      u2 += u * u;
+    }
+    const double speed = std::sqrt(u2);
+    env.speed[p] = speed;
+    if (!model.correlation) {
+      env.alpha[p] = model.alpha;
+      continue;
+    }
+    const double d = 2 * radii[p];
+    // Properties at the free-stream temperature (Ranz-Marshall, Whitaker as published);
+    // Whitaker's viscosity correction at the surface temperature. For the bed
+    // correlations (Wakao-Kaguei, Gunn) the stream's velocity is the superficial one.
+    const double re = particle::reynolds(f.density, speed, d, f.viscosity);
+    const double pr = particle::prandtl(f.cp, f.viscosity, f.conductivity);
+    double mu_ratio = 1.0;
+    if (*model.correlation == particle::NusseltCorrelation::Whitaker && surface_temperature[p] > 0)
+      mu_ratio = f.viscosity / surroundings.fluid().properties(surface_temperature[p], f.pressure).viscosity;
+    env.alpha[p] = particle::heat_transfer_coefficient(
+        particle::nusselt(*model.correlation, re, pr, mu_ratio, model.void_fraction), f.conductivity, d);
+  }
+}
+
+}  // namespace xdem::flowsheet
