@@ -27,6 +27,12 @@ InteriorBatch::InteriorBatch(Shape shape, std::size_t cells, std::size_t particl
 
 void InteriorBatch::set_base_properties(BaseProperties base) { base_ = std::move(base); }
 
+void InteriorBatch::use_constant_properties() {
+  if (!processes_.empty()) throw std::logic_error("a batch with processes evaluates its properties");
+  base_ = nullptr;
+  heat_.set_property_evaluator({});
+}
+
 ProcessBuildContext InteriorBatch::build_context(const ProcessResources& r) {
   return ProcessBuildContext{r.component, heat_.size(), heat_.cells(), heat_.shape(), material_, r.species, r.condensed,
                              &heat_, &state_};
@@ -47,6 +53,7 @@ void InteriorBatch::add_processes(const Config& list, const ProcessResources& re
 }
 
 Process& InteriorBatch::add_process(std::unique_ptr<Process> process) {
+  if (!base_) throw std::logic_error("processes need evaluated properties (use_constant_properties() was called)");
   processes_.push_back(std::move(process));
   return *processes_.back();
 }
@@ -126,8 +133,12 @@ void InteriorBatch::select(std::span<const std::size_t> order) {
   check_follows("be removed from or re-sorted in");
   heat_.select(order);
   state_.select(order);
-  auto pick = [&](std::vector<double>& v) { v = select_blocks(v, 1, order); };
-  environment_.mole_fraction = select_blocks(environment_.mole_fraction, environment_.species.size(), order);
+  // (surroundings not given yet: empty arrays, nothing to carry)
+  auto pick = [&](std::vector<double>& v) {
+    if (!v.empty()) v = select_blocks(v, 1, order);
+  };
+  if (!environment_.mole_fraction.empty())
+    environment_.mole_fraction = select_blocks(environment_.mole_fraction, environment_.species.size(), order);
   for (auto* v : {&environment_.temperature, &environment_.pressure, &environment_.speed, &environment_.alpha,
                   &environment_.radiation_temperature, &pending_.heat})
     pick(*v);

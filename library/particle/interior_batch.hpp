@@ -66,6 +66,10 @@ class InteriorBatch {
   // Replaces the material's rho cp and k as the base the processes adjust.
   using BaseProperties = std::function<void(const double* T, std::size_t count, double* rho_cp, double* k)>;
   void set_base_properties(BaseProperties base);
+  // No property evaluation at all: the per-cell rho_cp() and conductivity() arrays of
+  // heat() are the properties (constant; one solve per stage). Only without processes
+  // (std::logic_error otherwise, and add_process() refuses afterwards).
+  void use_constant_properties();
 
   std::size_t size() const { return heat_.size(); }
   std::size_t cells() const { return heat_.cells(); }

@@ -341,7 +341,7 @@ outputs:
   REQUIRE(rb.status == 0);
   const xdem::io::CheckpointReader ca((a / "checkpoint_0.2s.h5").string());
   const xdem::io::CheckpointReader cb((b / "checkpoint_0.2s.h5").string());
-  CHECK(ca.read_doubles("components/pair/interior") == cb.read_doubles("components/pair/interior"));
+  CHECK(ca.read_doubles("components/pair/interior/heat") == cb.read_doubles("components/pair/interior/heat"));
   CHECK(ca.read_doubles("components/pair/dem/particles/fields/T_surface") ==
         cb.read_doubles("components/pair/dem/particles/fields/T_surface"));
   const std::string vtp = read_file(a / "particles_000002.vtp");

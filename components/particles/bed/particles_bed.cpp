@@ -7,6 +7,7 @@
 #include <limits>
 #include <numbers>
 #include <sstream>
+#include <unordered_map>
 
 #include "core/log.hpp"
 #include "dem/analysis.hpp"
@@ -15,10 +16,13 @@
 #include "dem/system.hpp"
 #include "dem/thermal.hpp"
 #include "flowsheet/component.hpp"
+#include "flowsheet/particle_surroundings.hpp"
 #include "flowsheet/step_clock.hpp"
 #include "io/checkpoint.hpp"
 #include "io/particle_vtk_writer.hpp"
+#include "thermo/condensed_phase.hpp"
 #include "particle/heat_conduction.hpp"
+#include "particle/interior_batch.hpp"
 
 namespace xdem::plugins {
 namespace {
@@ -111,7 +115,14 @@ std::shared_ptr<Schema> bed_schema() {
   auto interior = std::make_shared<Schema>();
   interior->integer("cells", "radial cells of each particle's interior (the seed's 1D energy equation)").required().min(1);
   interior->choice("scheme", {"tr_bdf2", "crank_nicolson", "backward_euler"}, "implicit time scheme").defaults("tr_bdf2");
+  interior->string("material",
+                   "condensed phase of data/thermo/condensed.yaml whose temperature-dependent rho, cp and k the "
+                   "interiors take (default: the constant density, heat_capacity and conductivity of each particle's "
+                   "DEM material)");
+  interior->list("processes", "what happens inside the particles: [{type: drying/thermal, ...}] (xdem components lists them)");
   thermal->map("interior", "resolve each particle's interior temperature (default: lumped particles)").with(interior);
+  thermal->map("heat_transfer", "convection to the fluid of the connected surroundings (with interior)")
+      .with(HeatTransferModel::schema());
   s->map("thermal", "lumped particle temperatures heated through contacts and radiation (thermal DEM)").with(thermal);
   return s;
 }
@@ -169,8 +180,9 @@ class ParticleBed final : public Component {
     max_initial_overlap_ = p.quantity("max_initial_overlap");
     add_particles(p.node("insertion"));
     if (thermal_ && p.nested("thermal").given("interior")) {
-      if (!inflows_.empty()) p.fail("thermal", "resolved particle interiors do not work with an inflow yet");
-      setup_interior(p.nested("thermal").nested("interior"));
+      setup_interior(p.nested("thermal"), ctx);
+    } else if (p.given("thermal") && p.nested("thermal").given("heat_transfer")) {
+      p.nested("thermal").fail("heat_transfer", "'heat_transfer' belongs to resolved interiors (thermal: {interior: {cells: ...}})");
     }
     if (system_->particles().empty() && !p.given("time_step"))
       p.fail("insertion", "a bed that starts empty (only inflows) needs an explicit time_step");
@@ -254,6 +266,20 @@ class ParticleBed final : public Component {
       if (!i) throw SimulationError(name(), q, q, system_->time(), "that particle is no longer in the bed");
       return T[*i];
     }
+    if (q == "heat_from_fluid") {
+      if (!interior_)
+        throw SimulationError(name(), q, "probe " + name() + "." + q, system_->time(),
+                              "the probe heat_from_fluid needs resolved interiors (thermal: {interior: ...})");
+      return heat_from_fluid_;
+    }
+    if (interior_)
+      for (const auto& proc : interior_->processes())
+        for (const auto& pq : proc->probes())
+          if (pq.name == q) {
+            const auto i = system_->particles().find(0);
+            if (!i) throw SimulationError(name(), q, "particle 0", system_->time(), "particle 0 is no longer in the bed");
+            return proc->probe(q, static_cast<std::size_t>(system_->particles().field(slot_)[*i]));
+          }
     if (q.rfind("particle0_", 0) == 0) return particle0(q.substr(10));
     return Component::probe(q);
   }
@@ -288,6 +314,16 @@ class ParticleBed final : public Component {
         for (std::size_t i = 0; i < n; ++i) v[i] = {values[3 * i], values[3 * i + 1], values[3 * i + 2]};
         out.vectors.push_back({s.field_name(f), v});
       }
+    }
+    // The processes' fields, from the interiors into the store's order.
+    if (interior_) {
+      const auto slot = s.field(slot_);
+      for (const auto& proc : interior_->processes())
+        for (auto& [field, values] : proc->particle_fields()) {
+          std::vector<double> v(n);
+          for (std::size_t i = 0; i < n; ++i) v[i] = values.at(static_cast<std::size_t>(slot[i]));
+          out.scalars.push_back({field, std::move(v)});
+        }
     }
     // A lumped particle is isothermal: its centre is at its surface temperature.
     if (thermal_ && !interior_) {
@@ -337,7 +373,10 @@ class ParticleBed final : public Component {
     out.write_int(group + "/losses_reported", static_cast<std::int64_t>(losses_reported_));
     out.write_scalar(group + "/nominal_step", nominal_step_);
     out.write_scalar(group + "/heat_from_walls", heat_from_walls_);
-    if (interior_) out.write(group + "/interior", interior_->save_state());
+    if (interior_) {
+      for (const auto& [key, values] : interior_->save()) out.write(group + "/interior/" + key, values);
+      out.write_scalar(group + "/heat_from_fluid", heat_from_fluid_);
+    }
     for (std::size_t k = 0; k < inflows_.size(); ++k) {
       const auto st = inflows_[k].rng.state();
       std::vector<std::int64_t> v;
@@ -364,7 +403,8 @@ class ParticleBed final : public Component {
     }
     if (interior_) {
       try {
-        interior_->restore_state(in.read_doubles(group + "/interior"));
+        interior_->restore(in.read_doubles_under(group + "/interior"));
+        heat_from_fluid_ = in.read_scalar(group + "/heat_from_fluid");
       } catch (const std::invalid_argument& e) {
         throw InputError(SourceLocation{in.path(), 0, 0},
                          "checkpoint interiors of '" + name() + "' do not fit this flowsheet: " + e.what());
@@ -376,7 +416,71 @@ class ParticleBed final : public Component {
                    fmt(nominal_step_) + " s (not bit-for-bit)");
   }
 
-  void initialize(double t) override { system_->set_time(t); }
+  void initialize(double t) override {
+    system_->set_time(t);
+    if (surroundings_ && !interior_)
+      log::warning(name() + ": the connected surroundings are not used: without thermal.interior the particles exchange "
+                            "no heat with the fluid (and the bed computes no drag of its own)");
+  }
+
+  void receive(const std::string& port, std::shared_ptr<const PortData> data) override {
+    if (port != "surroundings") return Component::receive(port, std::move(data));
+    surroundings_ = std::static_pointer_cast<const SurroundingsData>(data);
+  }
+
+  std::shared_ptr<const PortData> publish(const std::string& port) override {
+    auto& st = system_->particles();
+    const std::size_t n = st.size();
+    if (port == "particles") {
+      apply_external_forces();  // what the receiver wrote since the last exchange
+      auto d = std::make_shared<ParticlesData>();
+      d->positions.resize(n);
+      d->velocities.resize(n);
+      for (std::size_t i = 0; i < n; ++i) {
+        d->positions[i] = st.position()[i].array();
+        d->velocities[i] = st.velocity()[i].array();
+      }
+      d->radii.assign(st.radius().begin(), st.radius().end());
+      d->ids.assign(st.id().begin(), st.id().end());
+      d->external_force = std::make_shared<std::vector<std::array<double, 3>>>(n, std::array<double, 3>{0.0, 0.0, 0.0});
+      force_slot_ = d->external_force;
+      force_ids_ = d->ids;
+      return d;
+    }
+    if (port == "sources") {
+      auto s = std::make_shared<SourcesData>();
+      s->positions.resize(n);
+      for (std::size_t i = 0; i < n; ++i) s->positions[i] = st.position()[i].array();
+      if (!interior_) {
+        s->reset(n);  // lumped particles exchange nothing with the fluid
+        return s;
+      }
+      sync_interiors();
+      const ParticleAmounts taken = interior_->take_sources();
+      const auto slot = st.field(slot_);
+      s->reset(n);
+      for (std::size_t i = 0; i < n; ++i) s->heat[i] = taken.heat[static_cast<std::size_t>(slot[i])];
+      for (const auto& [species, m] : taken.mass) {
+        auto& into = s->mass[species];
+        into.assign(n, 0.0);
+        for (std::size_t i = 0; i < n; ++i) into[i] = m[static_cast<std::size_t>(slot[i])];
+      }
+      // and what the particles that left since the last exchange gave, where they left
+      const std::size_t d = departed_.size();
+      s->positions.insert(s->positions.end(), departed_positions_.begin(), departed_positions_.end());
+      s->heat.insert(s->heat.end(), departed_.heat.begin(), departed_.heat.end());
+      for (auto& [species, m] : s->mass) m.resize(n + d, 0.0);
+      for (const auto& [species, m] : departed_.mass) {
+        auto& into = s->mass[species];
+        into.resize(n + d, 0.0);
+        for (std::size_t j = 0; j < d; ++j) into[n + j] = m[j];
+      }
+      departed_ = {};
+      departed_positions_.clear();
+      return s;
+    }
+    return Component::publish(port);
+  }
 
   std::vector<std::string> summary() const override {
     const auto& st = system_->stage_times();
@@ -391,6 +495,15 @@ class ParticleBed final : public Component {
        << st.integrate << ", thread reduction " << st.reduce;
     lines.push_back(os.str());
     lines.push_back(system_->time_step_report().message);
+    if (interior_) {
+      std::ostringstream h;
+      h.precision(6);
+      h << "interiors: heat from the fluid " << heat_from_fluid_ << " J, from the walls " << heat_from_walls_
+        << " J; released with " << interior_->mass_released_total() << " kg of mass: " << interior_->heat_released_total() << " J";
+      lines.push_back(h.str());
+      for (const auto& proc : interior_->processes())
+        for (auto& line : proc->summary()) lines.push_back(std::move(line));
+    }
     return lines;
   }
 
@@ -697,78 +810,240 @@ class ParticleBed final : public Component {
     }
   }
 
-  // One interior model per particle, in a batch indexed by particle id (all particles are
-  // inserted at the start, with ids 0..N-1; a particle that leaves keeps its unused entry).
-  void setup_interior(const Parameters& q) {
+  // One interior model per particle (seed energy equation), hosted by particle::InteriorBatch
+  // with the processes of thermal.interior. The interiors are found through the DEM field
+  // interior_slot, which follows every re-sort; when particles come (inflow) or go (out of
+  // the domain) the host appends and compacts them (sync_interiors()). Without
+  // interior.material each particle's cells take the constant density, heat_capacity and
+  // conductivity of its DEM material.
+  void setup_interior(const Parameters& t, const BuildContext& ctx) {
+    const Parameters q = t.nested("interior");
     auto& st = system_->particles();
     const std::size_t n = st.size();
-    for (std::size_t i = 0; i < n; ++i)
-      if (st.id()[i] != static_cast<std::int64_t>(i)) throw std::logic_error("particles/bed: ids are not 0..N-1");
     particle::HeatConductionOptions o;
     o.scheme = *particle::parse_time_scheme(q.string("scheme"));
     o.component = name();
-    interior_ = std::make_unique<particle::HeatConductionBatch>(particle::Shape::Sphere,
-                                                                static_cast<std::size_t>(q.integer("cells")), n, o);
-    const auto T = st.field(temperature_);
+    const thermo::CondensedPhase* material = nullptr;
+    if (q.given("material")) {
+      const std::string m = q.string("material");
+      if (!ctx.condensed->contains(m)) q.fail("material", "unknown material '" + m + "'; " + suggest(m, ctx.condensed->names()));
+      material = &ctx.condensed->get(m);
+    } else {
+      const dem::Material& m = system_->materials()[0];
+      own_material_ = std::make_unique<thermo::CondensedPhase>(
+          thermo::CondensedPhase::constant(m.name, m.density, m.heat_capacity, m.conductivity));
+      material = own_material_.get();
+    }
+    interior_ = std::make_unique<particle::InteriorBatch>(particle::Shape::Sphere, static_cast<std::size_t>(q.integer("cells")),
+                                                          n, *material, o);
     auto& b = *interior_;
+    dem_material_ = b.state().add("particles/bed/material", particle::StateExtent::Particle, 1, 0.0);
+    dem_id_ = b.state().add("particles/bed/id", particle::StateExtent::Particle, 1, -1.0);
+    slot_ = st.add_field("interior_slot", 1, -1.0);
+    auto slot = st.field(slot_);
     for (std::size_t i = 0; i < n; ++i) {
-      const dem::Material& m = system_->materials()[static_cast<std::size_t>(st.material()[i])];
-      b.radius()[i] = st.radius()[i];
-      for (std::size_t c = 0; c < b.cells(); ++c) {
-        b.temperature()[b.index(i, c)] = T[i];
-        b.rho_cp()[b.index(i, c)] = m.density * m.heat_capacity;
-        b.conductivity()[b.index(i, c)] = m.conductivity;
+      slot[i] = static_cast<double>(i);
+      set_up_interior(i, i);
+    }
+    if (q.given("processes")) {
+      b.add_processes(q.node("processes"), {name(), ctx.species, ctx.condensed});
+      for (const auto& proc : b.processes())
+        if (!inflows_.empty() && !proc->follows_particles())
+          q.fail("processes", "the process '" + proc->type() + "' cannot follow particles into the bed yet, so it does "
+                              "not work with an inflow");
+    }
+    if (!q.given("material")) {
+      if (b.processes().empty()) {
+        b.use_constant_properties();  // the cells' rho cp and k as set per particle
+      } else {
+        // The processes adjust each particle's constant base from its DEM material.
+        b.set_base_properties([this](const double*, std::size_t count, double* rho_cp, double* k) {
+          const auto mat = interior_->state().values(dem_material_);
+          const std::size_t cells = interior_->cells();
+          for (std::size_t j = 0; j < count; ++j) {
+            const dem::Material& m = system_->materials()[static_cast<std::size_t>(mat[j / cells])];
+            rho_cp[j] = m.density * m.heat_capacity;
+            k[j] = m.conductivity;
+          }
+        });
       }
     }
-    b.set_convection(0.0, 300.0);  // no fluid: the surfaces exchange heat only with contacts and neighbours
-    b.set_radiation(0.0, 300.0);
-    b.update_outputs();
+    heat_transfer_ = HeatTransferModel::parse(t.nested("heat_transfer"));
+    b.heat().update_outputs();
     centre_ = st.add_field("T_centre", 1);
     copy_interior_outputs();
+  }
+
+  // Interior k takes store particle i as it is now: radius, uniform temperature, material.
+  void set_up_interior(std::size_t i, std::size_t k) {
+    auto& st = system_->particles();
+    auto& heat = interior_->heat();
+    const dem::Material& m = system_->materials()[static_cast<std::size_t>(st.material()[i])];
+    heat.radius()[k] = st.radius()[i];
+    const double T = st.field(temperature_)[i];
+    for (std::size_t c = 0; c < heat.cells(); ++c) {
+      heat.temperature()[heat.index(k, c)] = T;
+      heat.rho_cp()[heat.index(k, c)] = m.density * m.heat_capacity;
+      heat.conductivity()[heat.index(k, c)] = m.conductivity;
+    }
+    interior_->state().values(dem_material_)[k] = static_cast<double>(st.material()[i]);
+    interior_->state().values(dem_id_)[k] = static_cast<double>(st.id()[i]);
+  }
+
+  // What the interiors of particles that left the domain gave the fluid since the last
+  // exchange stays with the fluid, at the place the DEM lost them.
+  void keep_departed_sources(const std::vector<std::size_t>& order) {
+    std::vector<char> kept(interior_->size(), 0);
+    for (std::size_t k : order) kept[k] = 1;
+    const auto& pending = interior_->pending_sources();
+    const auto ids = interior_->state().values(dem_id_);
+    for (std::size_t k = 0; k < kept.size(); ++k) {
+      if (kept[k]) continue;
+      Position where{0.0, 0.0, 0.0};
+      for (auto it = system_->lost_particles().rbegin(); it != system_->lost_particles().rend(); ++it)
+        if (static_cast<double>(it->id) == ids[k]) {
+          where = it->position.array();
+          break;
+        }
+      const std::size_t j = departed_.size();
+      departed_positions_.push_back(where);
+      departed_.heat.push_back(0.0);
+      for (auto& [_, m] : departed_.mass) m.push_back(0.0);
+      departed_.add_heat(j, pending.heat[k]);
+      for (const auto& [species, m] : pending.mass) departed_.add_mass(species, j, m[k]);
+    }
+  }
+
+  // Newcomers (slot -1) get interiors; interiors of particles that left are dropped; the
+  // interiors are then in the order of the store (slot i = i).
+  void sync_interiors() {
+    auto& st = system_->particles();
+    auto slot = st.field(slot_);
+    const std::size_t n = st.size();
+    std::size_t fresh = 0;
+    for (std::size_t i = 0; i < n; ++i) fresh += slot[i] < 0.0;
+    if (fresh == 0 && n == interior_->size()) return;
+    try {
+      std::size_t next = interior_->size();
+      if (fresh > 0) interior_->append(fresh);
+      std::vector<std::size_t> order(n);
+      for (std::size_t i = 0; i < n; ++i) {
+        if (slot[i] < 0.0) {
+          set_up_interior(i, next);
+          slot[i] = static_cast<double>(next++);
+        }
+        order[i] = static_cast<std::size_t>(slot[i]);
+      }
+      keep_departed_sources(order);
+      interior_->select(order);
+    } catch (const std::logic_error& e) {
+      throw SimulationError(name(), "particles", "interiors", system_->time(), e.what());
+    }
+    for (std::size_t i = 0; i < n; ++i) slot[i] = static_cast<double>(i);
+    interior_->heat().update_outputs();
   }
 
   void copy_interior_outputs() {
     auto& st = system_->particles();
     auto T = st.field(temperature_);
     auto Tc = st.field(centre_);
+    const auto slot = st.field(slot_);
+    const auto& heat = interior_->heat();
     for (std::size_t i = 0; i < st.size(); ++i) {
-      const auto k = static_cast<std::size_t>(st.id()[i]);
-      T[i] = interior_->surface_temperature()[k];
-      Tc[i] = interior_->centre_temperature()[k];
+      const auto k = static_cast<std::size_t>(slot[i]);
+      T[i] = heat.surface_temperature()[k];
+      Tc[i] = heat.centre_temperature()[k];
     }
+  }
+
+  // The fluid around every particle from the surroundings port (one batched sample at the
+  // particles' positions, relative to their velocities), held over an interior update.
+  void set_interior_surroundings() {
+    if (!surroundings_) return;  // none: the surfaces exchange heat only with contacts and neighbours
+    auto& st = system_->particles();
+    const std::size_t n = st.size();
+    positions_.resize(n);
+    velocities_.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      positions_[i] = st.position()[i].array();
+      velocities_[i] = st.velocity()[i].array();
+    }
+    // after sync_interiors() slot i = i: the store's order is the interiors' order
+    const auto& heat = interior_->heat();
+    sample_surroundings(*surroundings_, positions_, velocities_, heat.radius(), heat.surface_temperature(), heat_transfer_,
+                        interior_->environment(), samples_);
   }
 
   // The surface fluxes of contacts and radiation, held over each interior step; the step
   // is cut so that no outer cell receives more than half its heat capacity per kelvin of
-  // contact temperature difference (the explicit part of the coupling stays stable).
+  // contact temperature difference (the explicit part of the coupling stays stable). The
+  // fluid's share of the surface heat goes to the sources; the contacts' does not.
   void update_interiors(double dt) {
+    sync_interiors();
     auto& st = system_->particles();
     const std::size_t n = st.size();
     heat_.resize(n);
     auto& b = *interior_;
+    auto& heat = b.heat();
+    set_interior_surroundings();
     const double four_pi = 4.0 * std::numbers::pi;
+    const double t0 = system_->time() - dt;
     double done = 0.0;
     while (done < dt) {
       copy_interior_outputs();
       thermal_->heat_flow(*system_, st.field(temperature_), wall_temperature_, heat_);
       double h = dt - done;
       double stiff = 0.0;
-      std::fill(b.extra_heat_flux().begin(), b.extra_heat_flux().end(), 0.0);
+      std::fill(heat.extra_heat_flux().begin(), heat.extra_heat_flux().end(), 0.0);
       double wall_heat = 0.0;
       for (std::size_t i = 0; i < n; ++i) {
-        const auto k = static_cast<std::size_t>(st.id()[i]);
-        const double R = b.radius()[k];
-        b.extra_heat_flux()[k] = -heat_[i] / (four_pi * R * R);
-        const double outer = four_pi * b.grid().cell_volume(b.cells() - 1, R) * b.rho_cp()[b.index(k, b.cells() - 1)];
+        const double R = heat.radius()[i];
+        heat.extra_heat_flux()[i] = -heat_[i] / (four_pi * R * R);
+        const double outer = four_pi * heat.grid().cell_volume(heat.cells() - 1, R) * heat.rho_cp()[heat.index(i, heat.cells() - 1)];
         stiff = std::max(stiff, thermal_->conductance(i) / outer);
         wall_heat += heat_[i];
       }
       if (stiff * h > 0.5) h = 0.5 / stiff;
-      b.step(h);
+      b.step(t0 + done, h);
+      // The host booked all surface heat as taken from the fluid; the contacts' is not.
+      auto& pending = b.pending_sources().heat;
+      for (std::size_t i = 0; i < n; ++i) {
+        pending[i] += heat_[i] * h;
+        heat_from_fluid_ += heat.surface_heat()[i] - heat_[i] * h;
+      }
       heat_from_walls_ += h * wall_heat;
       done += h;
     }
     copy_interior_outputs();
+    // One radius: a particle whose interior shrank (melting, burning) shrinks in the DEM.
+    for (std::size_t i = 0; i < n; ++i)
+      if (heat.radius()[i] != st.radius()[i])
+        st.set_radius(i, heat.radius()[i], system_->materials()[static_cast<std::size_t>(st.material()[i])].density);
+  }
+
+  // External forces a receiver wrote into the slot of the last `particles` exchange, by
+  // id, held from now until the next exchange (particles that arrived since get none).
+  void apply_external_forces() {
+    if (!force_slot_) return;
+    const auto& f = *force_slot_;
+    bool any = false;
+    for (const auto& v : f) any = any || v[0] != 0.0 || v[1] != 0.0 || v[2] != 0.0;
+    auto& st = system_->particles();
+    if (!any && !st.external_loads()) return;  // nothing to apply: keep the kernels' fast path
+    std::unordered_map<std::int64_t, std::size_t> index;
+    for (std::size_t i = 0; i < st.size(); ++i) index[st.id()[i]] = i;
+    auto ext = st.external_force();
+    std::vector<Vec3> next(st.size());
+    for (std::size_t j = 0; j < f.size(); ++j)
+      if (const auto it = index.find(force_ids_[j]); it != index.end()) next[it->second] = Vec3{f[j][0], f[j][1], f[j][2]};
+    // The loads of this instant already hold the old external force (the integrator
+    // evaluated them at the end of the last step): they take the new one too, so that
+    // the new force acts from this instant on, in both half kicks around it.
+    auto loads = st.force();
+    for (std::size_t i = 0; i < st.size(); ++i) {
+      loads[i] += next[i] - ext[i];
+      ext[i] = next[i];
+    }
   }
 
   // The box that infinite walls are clipped to in the output: the domain, else what the
@@ -909,8 +1184,20 @@ class ParticleBed final : public Component {
   long thermal_every_ = 100;
   std::vector<double> wall_temperature_, heat_;
   double heat_from_walls_ = 0.0;
-  std::unique_ptr<particle::HeatConductionBatch> interior_;
-  dem::FieldId centre_;
+  std::unique_ptr<thermo::CondensedPhase> own_material_;  // interiors without interior.material
+  std::unique_ptr<particle::InteriorBatch> interior_;
+  particle::InteriorState::Id dem_material_ = 0, dem_id_ = 0;  // each interior's DEM material index and particle id
+  ParticleAmounts departed_;                // sources of interiors whose particles left, until the next exchange
+  std::vector<Position> departed_positions_;
+  dem::FieldId centre_, slot_;
+  HeatTransferModel heat_transfer_;
+  std::shared_ptr<const SurroundingsData> surroundings_;
+  std::vector<Position> positions_;
+  std::vector<std::array<double, 3>> velocities_;
+  std::vector<FluidSample> samples_;
+  double heat_from_fluid_ = 0.0;  // J the fluid gave the particles' surfaces since the start
+  std::shared_ptr<std::vector<std::array<double, 3>>> force_slot_;  // of the last particles exchange
+  std::vector<std::int64_t> force_ids_;
   std::vector<Inflow> inflows_;
   bool inflow_step_checked_ = false;
 };
@@ -938,12 +1225,24 @@ void register_particles_bed() {
       {"mean_temperature", "K", "mass-weighted mean particle temperature (thermal DEM)"},
       {"particle0_T", "K", "temperature of particle 0 (thermal DEM)"},
       {"particle1_T", "K", "temperature of particle 1 (thermal DEM)"},
-      {"heat_from_walls", "J", "heat conducted from the walls into the particles since the start (thermal DEM)"}};
+      {"heat_from_walls", "J", "heat conducted from the walls into the particles since the start (thermal DEM)"},
+      {"heat_from_fluid", "J", "heat the fluid gave the particles' surfaces since the start (thermal interiors)"}};
   for (const char* q : {"x", "y", "z"}) probes.push_back({std::string("particle0_") + q, "m", "position of particle 0"});
   for (const char* q : {"vx", "vy", "vz"}) probes.push_back({std::string("particle0_") + q, "m/s", "velocity of particle 0"});
   for (const char* q : {"wx", "wy", "wz"})
     probes.push_back({std::string("particle0_") + q, "rad/s", "angular velocity of particle 0"});
 
+  std::vector<PortSpec> ports{
+      {"particles", PortKind::Particles, Direction::Out, false,
+       {{"position", "m", false}, {"velocity", "m/s", false}, {"radius", "m", false}},
+       "the particles at each exchange (positions, velocities, radii, ids) and a slot for external forces (drag) that "
+       "the bed applies from the next exchange on"},
+      {"surroundings", PortKind::Surroundings, Direction::In, false,
+       {{"temperature", "K", false}, {"pressure", "Pa", false}, {"velocity", "m/s", false}},
+       "the fluid around the particles; with thermal.interior their surfaces exchange heat with it "
+       "(thermal.heat_transfer) and their processes see it"},
+      {"sources", PortKind::Sources, Direction::Out, false, {{"heat", "J", true}, {"mass", "kg", true}},
+       "heat and mass (per species) each particle gave the fluid since the last exchange, with its position"}};
   component_registry().add(
       "particles/bed",
       "A bed of soft spheres simulated with the DEM engine: Hertz or linear contacts with damping from the "
@@ -951,7 +1250,7 @@ void register_particles_bed() {
       "cylinder and STL walls that may translate and rotate, insertion by random packing, lattice or list with "
       "size distributions; velocity-Verlet integration with linked-cell neighbour search.",
       bed_schema(), [](const Parameters& p, const BuildContext& ctx) { return std::make_unique<ParticleBed>(p, ctx); },
-      ComponentInfo{{}, probes});
+      ComponentInfo{ports, probes});
 }
 
 }  // namespace xdem::plugins

@@ -11,6 +11,15 @@
 // equation of library/particle, that exchange heat by contact conduction (seed eq.
 // nconduction), radiation with view factors (seed eq. nradiation) and with walls of
 // fixed temperature, as surface fluxes of each particle (seed boundary condition Tbc).
+// Resolved interiors are hosted by particle::InteriorBatch with the processes of
+// thermal.interior (drying, melting, ...), follow particles that arrive and leave, and
+// see the fluid of the `surroundings` port (one batched sample at the particles'
+// positions, convection by thermal.heat_transfer relative to each particle's velocity);
+// what they give the fluid leaves through `sources`, per particle with its position (a
+// particle that leaves the domain hands over its last share where it left). The interior
+// radius is the DEM radius: a particle whose interior shrinks shrinks in the DEM. The
+// `particles` port publishes positions, velocities, radii and ids at each exchange with a
+// slot for external forces (drag) that the bed applies from the next exchange on.
 // Output: particles_*.vtp with id, material, radius, velocity, angular velocity, force,
 // coordination number and, with `thermal`, T_surface and T_centre (lumped: equal; with
 // `interior`: the surface and centre temperatures of each particle's interior model);
@@ -46,7 +55,10 @@
 //     max_initial_overlap: 0                       # fraction of the smaller radius allowed at the start
 //     thermal: {temperature: 300 K, conduction: true, radiation: false, every: 100,
 //               wall_temperatures: {floor: 400 K},  # materials then need conductivity, heat_capacity (emissivity)
-//               interior: {cells: 10}}              # optional: each particle's interior (seed energy equation)
+//               interior: {cells: 10, material: wood,          # optional: each particle's interior (seed energy equation)
+//                          processes: [{type: drying/thermal, moisture: 40 %}]},
+//               heat_transfer: {correlation: ranz_marshall}}   # with a connected surroundings port
+//   connections: [{from: gas.fluid, to: bed.surroundings}, {from: bed.sources, to: gas.sources}]
 #pragma once
 
 namespace xdem::plugins {

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "flowsheet/component.hpp"
+#include "flowsheet/particle_surroundings.hpp"
 #include "flowsheet/step_clock.hpp"
 #include "io/checkpoint.hpp"
 #include "io/particle_vtk_writer.hpp"
@@ -20,12 +21,6 @@ namespace {
 
 using namespace xdem::flowsheet;
 using particle::Shape;
-
-std::vector<std::string> correlation_choices() {
-  auto names = particle::correlation_names();
-  names.emplace_back("constant");
-  return names;
-}
 
 class SingleParticles final : public Component {
  public:
@@ -54,18 +49,7 @@ class SingleParticles final : public Component {
       for (std::size_t i = 0; i < heat.size(); ++i) positions_.push_back({3 * diameter_ * static_cast<double>(i), 0, 0});
     }
 
-    Parameters ht = p.nested("heat_transfer");
-    correlation_name_ = ht.string("correlation");
-    if (correlation_name_ == "constant") {
-      if (!ht.given("alpha")) ht.fail("correlation", "correlation 'constant' needs 'alpha'");
-      alpha_constant_ = ht.quantity("alpha");
-    } else {
-      if (ht.given("alpha")) ht.fail("alpha", "'alpha' is only used with correlation: constant");
-      correlation_ = *particle::parse_correlation(correlation_name_);
-    }
-    void_fraction_ = ht.quantity("void_fraction");
-    if (ht.given("void_fraction") && correlation_ != particle::NusseltCorrelation::Gunn)
-      ht.fail("void_fraction", "'void_fraction' is only used with correlation: gunn");
+    heat_transfer_ = HeatTransferModel::parse(p.nested("heat_transfer"));
 
     if (p.given("processes")) interior_->add_processes(p.node("processes"), {ctx.name, ctx.species, ctx.condensed});
 
@@ -218,46 +202,13 @@ class SingleParticles final : public Component {
     return e;
   }
 
-  // The surroundings of every particle, in one batched call, into the host's environment:
-  // fluid state, composition, and the heat transfer coefficient of the correlation.
+  // The surroundings of every particle, in one batched call, into the host's environment.
   void set_boundary() {
     if (!surroundings_) return;
     auto& heat = interior_->heat();
-    auto& env = interior_->environment();
-    const std::size_t n = heat.size();
-    env.resize(n);
-    samples_.resize(n);
-    env.species = surroundings_->species();
-    env.mole_fraction.resize(n * env.species.size());
-    surroundings_->sample(positions_, samples_, env.mole_fraction);
-    env.fluid = &surroundings_->fluid();
-    const auto Ts = heat.surface_temperature();
-    auto eps = heat.emissivity();
-    for (std::size_t p = 0; p < n; ++p) {
-      const FluidSample& f = samples_[p];
-      env.temperature[p] = f.temperature;
-      env.pressure[p] = f.pressure;
-      env.radiation_temperature[p] = f.radiation_temperature;
-      eps[p] = emissivity_;
-      const double speed = std::sqrt(f.velocity[0] * f.velocity[0] + f.velocity[1] * f.velocity[1] +
-                                     f.velocity[2] * f.velocity[2]);
-      env.speed[p] = speed;
-      if (!correlation_) {
-        env.alpha[p] = alpha_constant_;
-        continue;
-      }
-      const double d = 2 * heat.radius()[p];
-      // Properties at the free-stream temperature (Ranz-Marshall, Whitaker as published);
-      // Whitaker's viscosity correction at the surface temperature. For the bed
-      // correlations (Wakao-Kaguei, Gunn) the stream's velocity is the superficial one.
-      const double re = particle::reynolds(f.density, speed, d, f.viscosity);
-      const double pr = particle::prandtl(f.cp, f.viscosity, f.conductivity);
-      double mu_ratio = 1.0;
-      if (*correlation_ == particle::NusseltCorrelation::Whitaker && Ts[p] > 0)
-        mu_ratio = f.viscosity / surroundings_->fluid().properties(Ts[p], f.pressure).viscosity;
-      env.alpha[p] = particle::heat_transfer_coefficient(particle::nusselt(*correlation_, re, pr, mu_ratio, void_fraction_),
-                                                         f.conductivity, d);
-    }
+    sample_surroundings(*surroundings_, positions_, {}, heat.radius(), heat.surface_temperature(), heat_transfer_,
+                        interior_->environment(), samples_);
+    std::fill(heat.emissivity().begin(), heat.emissivity().end(), emissivity_);
   }
 
   Shape shape_ = Shape::Sphere;
@@ -266,10 +217,7 @@ class SingleParticles final : public Component {
   double diameter_ = 0, emissivity_ = 0, step_ = 0;
   std::vector<Position> positions_;
   std::vector<FluidSample> samples_;
-  std::string correlation_name_;
-  std::optional<particle::NusseltCorrelation> correlation_;
-  double alpha_constant_ = 0;
-  double void_fraction_ = 1;  // Gunn's bed void fraction
+  HeatTransferModel heat_transfer_;
   std::shared_ptr<const SurroundingsData> surroundings_;
   double energy_start_ = 0;
 };
@@ -280,14 +228,7 @@ void register_particles_single() {
   auto interior = std::make_shared<Schema>();
   interior->integer("cells", "radial cells of the interior model").defaults("20").min(1);
   interior->choice("scheme", {"tr_bdf2", "crank_nicolson", "backward_euler"}, "implicit time scheme").defaults("tr_bdf2");
-  auto ht = std::make_shared<Schema>();
-  ht->choice("correlation", correlation_choices(),
-             "Nusselt correlation: ranz_marshall, whitaker (sphere), wakao_kaguei, gunn (sphere in a packed or "
-             "fluidised bed; the stream velocity is the superficial one), churchill_bernstein (cylinder), "
-             "flat_plate, or constant (give alpha)")
-      .defaults("ranz_marshall");
-  ht->quantity("void_fraction", "1", "bed void fraction for correlation: gunn").defaults("0.4").positive().max(1.0);
-  ht->quantity("alpha", "W/(m2 K)", "heat transfer coefficient for correlation: constant").min(0.0);
+  auto ht = HeatTransferModel::schema();
 
   auto s = std::make_shared<Schema>();
   s->choice("shape", {"plate", "cylinder", "sphere"}, "geometry of the interior model (n = 0, 1, 2)").defaults("sphere");

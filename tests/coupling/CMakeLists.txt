@@ -1,0 +1,4 @@
+# Components behind the typed ports: particles/bed with a stream (surroundings, sources)
+# and a receiver of its particles (the force slot).
+xdem_add_test(test_coupling SOURCES test_bed_ports.cpp
+  LIBS xdem_particles_bed xdem_particles_single xdem_fluid_uniform_stream xdem_flowsheet xdem_io)

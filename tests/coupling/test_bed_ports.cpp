@@ -1,0 +1,174 @@
+// particles/bed behind the typed ports: its resolved interiors heated by a uniform stream
+// through `surroundings` give back through `sources` exactly the heat they took (energy
+// conservation across the port) and follow particles/single step for step; a receiver of
+// its `particles` port that writes each particle's weight, upwards, into the force slot
+// holds the particles at constant velocity from the next exchange on (Newton: no net
+// force); interiors follow particles that arrive with an inflow.
+#include <catch2/catch.hpp>
+
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <numbers>
+
+#include "components/fluid/uniform_stream/uniform_stream.hpp"
+#include "components/particles/bed/particles_bed.hpp"
+#include "components/particles/single/particles_single.hpp"
+#include "flowsheet/component.hpp"
+#include "flowsheet/flowsheet.hpp"
+#include "flowsheet/simulation.hpp"
+#include "io/checkpoint.hpp"
+
+using namespace xdem;
+using namespace xdem::flowsheet;
+namespace fs = std::filesystem;
+
+namespace {
+
+constexpr double kDensity = 2500.0, kGravity = 9.81;
+
+// Writes m g upwards for every particle it receives (the weight, cancelled).
+class Levitator final : public Component {
+ public:
+  Levitator(const Parameters&, const BuildContext& ctx) : Component(ctx.name) {}
+  void receive(const std::string&, std::shared_ptr<const PortData> data) override {
+    const auto& d = static_cast<const ParticlesData&>(*data);
+    ++received_;
+    for (std::size_t i = 0; i < d.radii.size(); ++i) {
+      const double m = kDensity * 4.0 / 3.0 * std::numbers::pi * std::pow(d.radii[i], 3);
+      (*d.external_force)[i] = {0.0, 0.0, m * kGravity};
+    }
+  }
+  double preferred_step() const override { return std::numeric_limits<double>::infinity(); }
+  void advance(double, double, long) override {}
+  void save(io::CheckpointWriter&, const std::string&) const override {}
+  void restore(const io::CheckpointReader&, const std::string&) override {}
+  int received_ = 0;
+};
+
+void register_all_once() {
+  static bool done = false;
+  if (done) return;
+  done = true;
+  plugins::register_particles_bed();
+  plugins::register_particles_single();
+  plugins::register_fluid_uniform_stream();
+  component_registry().add("test/levitator", "writes the weight of each particle, upwards, into the force slot",
+                           std::make_shared<Schema>(),
+                           [](const Parameters& p, const BuildContext& c) { return std::make_unique<Levitator>(p, c); },
+                           ComponentInfo{{{"particles", PortKind::Particles, Direction::In, true, {{"position", "m", false}}, ""}}, {}});
+}
+
+struct Run {
+  Flowsheet flowsheet;
+  fs::path out;
+  ~Run() { fs::remove_all(out); }
+};
+
+std::unique_ptr<Run> run(const std::string& name, const std::string& yaml) {
+  register_all_once();
+  const fs::path file = fs::temp_directory_path() / ("xdem_ports_" + std::to_string(::getpid()) + "_" + name + ".yaml");
+  std::ofstream(file) << yaml;
+  auto r = std::unique_ptr<Run>(new Run{Flowsheet::load(file.string()), fs::temp_directory_path() / ("xdem_ports_" + name + "_" + std::to_string(::getpid()))});
+  fs::remove(file);
+  Simulation sim(r->flowsheet, RunOptions{r->out.string(), "", 1, false});
+  sim.run();
+  return r;
+}
+
+}  // namespace
+
+TEST_CASE("bed interiors in a stream: the heat they take is what the stream gives, as in particles/single", "[coupling][bed]") {
+  // Two wood spheres, no gravity, at rest in nitrogen at 800 K flowing at 1 m/s; the same
+  // spheres as particles/single with the bed's interior step (100 DEM steps of 1e-5 s).
+  auto r = run("stream", R"(flowsheet: ports
+time: {end: 2 s, coupling: 0.1 s}
+components:
+  gas: {type: fluid/uniform_stream, fluid: nitrogen, temperature: 800 K, velocity: [1 m/s, 0, 0]}
+  bed:
+    type: particles/bed
+    time_step: 1e-5 s
+    gravity: [0, 0, 0]
+    materials: {wood: {density: 500 kg/m3, youngs_modulus: 5 MPa, poisson_ratio: 0.3, restitution: 0.5, friction: 0.5,
+                       heat_capacity: 1500 J/(kg K), conductivity: 0.2 W/(m K)}}
+    insertion: [{type: list, positions: [[0, 0, 0], [10 mm, 0, 0]], diameter: 4 mm, material: wood}]
+    thermal: {temperature: 300 K, every: 100, conduction: false, interior: {cells: 8, material: wood},
+              heat_transfer: {correlation: ranz_marshall}}
+  single: {type: particles/single, diameter: 4 mm, material: wood, temperature: 300 K, count: 2,
+           interior: {cells: 8}, time_step: 1 ms, emissivity: 0, heat_transfer: {correlation: ranz_marshall}}
+  tally: {type: fluid/uniform_stream, fluid: nitrogen, temperature: 800 K, velocity: [1 m/s, 0, 0]}
+connections:
+  - {from: gas.fluid, to: bed.surroundings}
+  - {from: bed.sources, to: gas.sources}
+  - {from: tally.fluid, to: single.surroundings}
+  - {from: single.sources, to: tally.sources}
+)");
+  const auto& fs = r->flowsheet;
+  const double T_bed = fs.component("bed").probe("particle0_T"), T_single = fs.component("single").probe("T_surface");
+  INFO("bed " << T_bed << " K, single " << T_single << " K");
+  CHECK(T_bed > 450.0);  // heated well on the way from 300 to 800 K
+  CHECK(T_bed == T_single);  // the same host, surroundings and steps
+  const double received = fs.component("gas").probe("heat_received");
+  CHECK(received < 0.0);  // the stream gave heat
+  CHECK(std::abs(received + fs.component("bed").probe("heat_from_fluid")) <= 1e-12 * std::abs(received));
+  CHECK(received == fs.component("tally").probe("heat_received"));
+  CHECK(std::abs(received + fs.component("single").probe("heat_in")) <= 1e-12 * std::abs(received));
+}
+
+TEST_CASE("bed particles port: forces written into the slot act from the next exchange on", "[coupling][bed]") {
+  auto r = run("levitate", std::string(R"(flowsheet: levitate
+time: {end: 0.1 s, coupling: 0.01 s}
+components:
+  bed:
+    type: particles/bed
+    time_step: 1e-5 s
+    gravity: [0, 0, -9.81 m/s2]
+    materials: {glass: {density: 2500 kg/m3, youngs_modulus: 5 MPa, poisson_ratio: 0.45, restitution: 0.5, friction: 0.5}}
+    insertion: [{type: list, positions: [[0, 0, 0], [10 mm, 0, 0]], diameter: 3 mm, material: glass}]
+  lift: {type: test/levitator}
+connections:
+  - {from: bed.particles, to: lift.particles}
+)"));
+  const auto& bed = r->flowsheet.component("bed");
+  // free fall over the first coupling interval, then no net force: v = -g * 0.01 s
+  CHECK(bed.probe("particle0_vz") == Approx(-kGravity * 0.01).epsilon(1e-9));
+  // z = -g t1^2 / 2 - g t1 (t - t1), t1 = 0.01 s, t = 0.1 s
+  CHECK(bed.probe("particle0_z") == Approx(-kGravity * (0.5 * 0.01 * 0.01 + 0.01 * 0.09)).epsilon(1e-6));
+  CHECK(static_cast<const Levitator&>(r->flowsheet.component("lift")).received_ == 11);  // t = 0, 0.01, ..., 0.1 s
+}
+
+TEST_CASE("bed interiors follow particles in and out; the heat stays accounted for", "[coupling][bed]") {
+  // Particles flow into a hot stream, fall through an open domain and leave it: every
+  // arriving particle gets an interior, every leaving one takes it along, and what the
+  // fluid gave them is what the stream tallied.
+  auto r = run("inflow", R"(flowsheet: inflow
+time: {end: 0.3 s, coupling: 0.01 s}
+components:
+  gas: {type: fluid/uniform_stream, fluid: nitrogen, temperature: 800 K, velocity: [0, 0, 1 m/s]}
+  bed:
+    type: particles/bed
+    time_step: 1e-5 s
+    gravity: [0, 0, -9.81 m/s2]
+    domain: {min: [-20 mm, -20 mm, -60 mm], max: [20 mm, 20 mm, 20 mm]}
+    materials: {glass: {density: 2500 kg/m3, youngs_modulus: 5 MPa, poisson_ratio: 0.45, restitution: 0.5, friction: 0.5,
+                        heat_capacity: 800 J/(kg K), conductivity: 1 W/(m K)}}
+    insertion:
+      - {type: inflow, region: {min: [-10 mm, -10 mm, 0], max: [10 mm, 10 mm, 10 mm]}, rate: 400 1/s, every: 100,
+         diameter: 2 mm, material: glass, velocity: [0, 0, -0.5 m/s], temperature: 300 K, seed: 3}
+    thermal: {temperature: 300 K, every: 100, interior: {cells: 4}, heat_transfer: {correlation: ranz_marshall}}
+connections:
+  - {from: gas.fluid, to: bed.surroundings}
+  - {from: bed.sources, to: gas.sources}
+)");
+  const auto& bed = r->flowsheet.component("bed");
+  INFO("inserted " << bed.probe("inserted") << ", lost " << bed.probe("lost") << ", in the bed " << bed.probe("count"));
+  CHECK(bed.probe("inserted") > 50);
+  CHECK(bed.probe("lost") > 5);  // some left through the bottom
+  CHECK(bed.probe("mean_temperature") > 300.0);
+  CHECK(bed.probe("mean_temperature") < 800.0);
+  const double received = r->flowsheet.component("gas").probe("heat_received");
+  CHECK(received < 0.0);
+  CHECK(std::abs(received + bed.probe("heat_from_fluid")) <= 1e-12 * std::abs(received));
+}
