@@ -14,6 +14,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace xdem {
@@ -48,6 +49,24 @@ class StateReader {
   virtual std::string read_string(const std::string& name) const = 0;
   // Where the state comes from (a file name): errors about its content are located there.
   virtual const std::string& path() const = 0;
+
+  // Every float vector under a group, recursively, by its path relative to the group
+  // ("heat", "state/drying/thermal/moisture"): the named state of a component part.
+  std::vector<std::pair<std::string, std::vector<double>>> read_doubles_under(const std::string& group) const {
+    std::vector<std::pair<std::string, std::vector<double>>> out;
+    collect_doubles(group, "", out);
+    return out;
+  }
+
+ private:
+  void collect_doubles(const std::string& group, const std::string& prefix,
+                       std::vector<std::pair<std::string, std::vector<double>>>& out) const {
+    for (const auto& child : children(group)) {
+      const std::string path = group + "/" + child;
+      if (is_group(path)) collect_doubles(path, prefix + child + "/", out);
+      else out.emplace_back(prefix + child, read_doubles(path));
+    }
+  }
 };
 
 }  // namespace xdem

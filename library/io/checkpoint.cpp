@@ -8,7 +8,6 @@
 #include <cstdio>
 #include <cstring>
 #include <filesystem>
-#include <functional>
 #include <mutex>
 #include <stdexcept>
 #include <type_traits>
@@ -325,19 +324,6 @@ std::vector<std::string> CheckpointReader::children(const std::string& group) co
     names.push_back(std::move(name));
   }
   return names;
-}
-
-std::vector<std::pair<std::string, std::vector<double>>> CheckpointReader::read_doubles_under(const std::string& group) const {
-  std::vector<std::pair<std::string, std::vector<double>>> out;
-  std::function<void(const std::string&, const std::string&)> walk = [&](const std::string& g, const std::string& prefix) {
-    for (const auto& child : children(g)) {
-      const std::string path = g + "/" + child;
-      if (is_group(path)) walk(path, prefix + child + "/");
-      else out.emplace_back(prefix + child, read_doubles(path));
-    }
-  };
-  walk(group, "");
-  return out;
 }
 
 namespace {

@@ -89,9 +89,6 @@ class CheckpointReader : public StateReader {
   double read_scalar(const std::string& name) const override;
   std::int64_t read_int(const std::string& name) const override;
   std::string read_string(const std::string& name) const override;  // fixed or variable length
-  // Every float vector under a group, recursively, by its path relative to the group
-  // ("heat", "state/drying/thermal/moisture"): the named state of a component part.
-  std::vector<std::pair<std::string, std::vector<double>>> read_doubles_under(const std::string& group) const;
 
   const std::string& path() const override { return path_; }
 

@@ -1,1 +1,1 @@
-xdem_add_plugin(xdem_particles_bed SOURCES particles_bed.cpp REGISTER register_particles_bed LIBS xdem_dem)
+xdem_add_plugin(xdem_particles_bed SOURCES particles_bed.cpp bed_thermal.cpp REGISTER register_particles_bed LIBS xdem_dem)

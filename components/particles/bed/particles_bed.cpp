@@ -1,5 +1,7 @@
 #include "components/particles/bed/particles_bed.hpp"
 
+#include "components/particles/bed/bed_thermal.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -16,13 +18,10 @@
 #include "dem/system.hpp"
 #include "dem/thermal.hpp"
 #include "flowsheet/component.hpp"
-#include "flowsheet/particle_surroundings.hpp"
 #include "flowsheet/step_clock.hpp"
 #include "io/checkpoint.hpp"
 #include "io/particle_vtk_writer.hpp"
 #include "thermo/condensed_phase.hpp"
-#include "particle/heat_conduction.hpp"
-#include "particle/interior_batch.hpp"
 
 namespace xdem::plugins {
 namespace {
@@ -176,11 +175,11 @@ class ParticleBed final : public Component {
       p.fail("contact", e.what());
     }
     if (p.given("walls")) add_walls(p.node("walls"));
-    if (p.given("thermal")) setup_thermal(p);
+    if (p.given("thermal")) thermal_ = std::make_unique<BedThermal>(*system_, p, name());
     max_initial_overlap_ = p.quantity("max_initial_overlap");
     add_particles(p.node("insertion"));
     if (thermal_ && p.nested("thermal").given("interior")) {
-      setup_interior(p.nested("thermal"), ctx);
+      thermal_->setup_interior(p.nested("thermal"), ctx, !inflows_.empty());
     } else if (p.given("thermal") && p.nested("thermal").given("heat_transfer")) {
       p.nested("thermal").fail("heat_transfer", "'heat_transfer' belongs to resolved interiors (thermal: {interior: {cells: ...}})");
     }
@@ -204,12 +203,12 @@ class ParticleBed final : public Component {
     for (long left = steps; left > 0;) {
       const long step = system_->step_count();
       long chunk = left;
-      if (thermal_) chunk = std::min(chunk, thermal_every_ - step % thermal_every_);
+      if (thermal_) chunk = std::min(chunk, thermal_->every() - step % thermal_->every());
       for (const auto& f : inflows_) chunk = std::min(chunk, f.every - step % f.every);
       system_->run(chunk);
       left -= chunk;
       const long now = system_->step_count();
-      if (thermal_ && now % thermal_every_ == 0) update_temperatures(static_cast<double>(thermal_every_) * sub);
+      if (thermal_ && now % thermal_->every() == 0) thermal_->update(static_cast<double>(thermal_->every()) * sub);
       for (auto& f : inflows_)
         if (now % f.every == 0) feed(f);
     }
@@ -247,39 +246,14 @@ class ParticleBed final : public Component {
                               "the probe packing_fraction needs 'packing_region: {min: [...], max: [...]}'");
       return dem::packing_fraction(*system_, packing_->lo, packing_->hi);
     }
-    if (q == "mean_temperature" || q == "particle0_T" || q == "particle1_T" || q == "heat_from_walls") {
+    if (q == "mean_temperature" || q == "particle0_T" || q == "particle1_T" || q == "heat_from_walls" ||
+        q == "heat_from_fluid") {
       if (!thermal_)
         throw SimulationError(name(), q, "probe " + name() + "." + q, system_->time(),
                               "the probe " + q + " needs the 'thermal' block");
-      const auto& ps = system_->particles();
-      const auto T = ps.field(temperature_);
-      if (q == "heat_from_walls") return heat_from_walls_;
-      if (q == "mean_temperature") {
-        double mt = 0.0, m = 0.0;
-        for (std::size_t i = 0; i < ps.size(); ++i) {
-          mt += ps.mass()[i] * T[i];
-          m += ps.mass()[i];
-        }
-        return m > 0.0 ? mt / m : 0.0;
-      }
-      const auto i = ps.find(q == "particle0_T" ? 0 : 1);
-      if (!i) throw SimulationError(name(), q, q, system_->time(), "that particle is no longer in the bed");
-      return T[*i];
     }
-    if (q == "heat_from_fluid") {
-      if (!interior_)
-        throw SimulationError(name(), q, "probe " + name() + "." + q, system_->time(),
-                              "the probe heat_from_fluid needs resolved interiors (thermal: {interior: ...})");
-      return heat_from_fluid_;
-    }
-    if (interior_)
-      for (const auto& proc : interior_->processes())
-        for (const auto& pq : proc->probes())
-          if (pq.name == q) {
-            const auto i = system_->particles().find(0);
-            if (!i) throw SimulationError(name(), q, "particle 0", system_->time(), "particle 0 is no longer in the bed");
-            return proc->probe(q, static_cast<std::size_t>(system_->particles().field(slot_)[*i]));
-          }
+    if (thermal_)
+      if (const auto v = thermal_->probe(q)) return *v;
     if (q.rfind("particle0_", 0) == 0) return particle0(q.substr(10));
     return Component::probe(q);
   }
@@ -315,21 +289,7 @@ class ParticleBed final : public Component {
         out.vectors.push_back({s.field_name(f), v});
       }
     }
-    // The processes' fields, from the interiors into the store's order.
-    if (interior_) {
-      const auto slot = s.field(slot_);
-      for (const auto& proc : interior_->processes())
-        for (auto& [field, values] : proc->particle_fields()) {
-          std::vector<double> v(n);
-          for (std::size_t i = 0; i < n; ++i) v[i] = values.at(static_cast<std::size_t>(slot[i]));
-          out.scalars.push_back({field, std::move(v)});
-        }
-    }
-    // A lumped particle is isothermal: its centre is at its surface temperature.
-    if (thermal_ && !interior_) {
-      const auto T = s.field(temperature_);
-      out.scalars.push_back({"T_centre", {T.begin(), T.end()}});
-    }
+    if (thermal_) thermal_->add_to_snapshot(out);
     if (system_->wall_count() > 0) out.walls = wall_snapshot();
   }
 
@@ -342,8 +302,10 @@ class ParticleBed final : public Component {
     std::vector<std::string> names;
     std::vector<std::int64_t> wall, name_id, material;
     std::vector<double> temperature;
+    const std::vector<double> none;
+    const std::vector<double>& wall_temperature = thermal_ ? thermal_->wall_temperatures() : none;
     bool hot = false;
-    for (double T : wall_temperature_) hot = hot || std::isfinite(T);
+    for (double T : wall_temperature) hot = hot || std::isfinite(T);
     for (std::size_t w = 0; w < system_->wall_count(); ++w) {
       const dem::Wall& wl = system_->wall(w);
       auto found = std::find(names.begin(), names.end(), wl.name);
@@ -359,7 +321,7 @@ class ParticleBed final : public Component {
         wall.push_back(static_cast<std::int64_t>(w));
         name_id.push_back(id);
         material.push_back(wl.material);
-        if (hot) temperature.push_back(wall_temperature_[w]);
+        if (hot) temperature.push_back(wall_temperature[w]);
       }
     }
     out.integers = {{"wall", wall}, {"name_id", name_id}, {"material", material}};
@@ -372,11 +334,7 @@ class ParticleBed final : public Component {
     system_->save(out, group + "/dem");
     out.write_int(group + "/losses_reported", static_cast<std::int64_t>(losses_reported_));
     out.write_scalar(group + "/nominal_step", nominal_step_);
-    out.write_scalar(group + "/heat_from_walls", heat_from_walls_);
-    if (interior_) {
-      for (const auto& [key, values] : interior_->save()) out.write(group + "/interior/" + key, values);
-      out.write_scalar(group + "/heat_from_fluid", heat_from_fluid_);
-    }
+    if (thermal_) thermal_->save(out, group);
     for (std::size_t k = 0; k < inflows_.size(); ++k) {
       const auto st = inflows_[k].rng.state();
       std::vector<std::int64_t> v;
@@ -390,7 +348,7 @@ class ParticleBed final : public Component {
   void restore(const io::CheckpointReader& in, const std::string& group) override {
     system_->restore(in, group + "/dem");
     losses_reported_ = static_cast<std::size_t>(in.read_int(group + "/losses_reported"));
-    heat_from_walls_ = in.read_scalar(group + "/heat_from_walls");
+    if (thermal_) thermal_->restore(in, group);
     for (std::size_t k = 0; k < inflows_.size(); ++k) {
       const auto v = in.read_ints(group + "/inflow/" + std::to_string(k));
       if (v.size() != 6)
@@ -401,15 +359,6 @@ class ParticleBed final : public Component {
       inflows_[k].inserted = static_cast<std::size_t>(v[4]);
       inflows_[k].blocked = static_cast<std::size_t>(v[5]);
     }
-    if (interior_) {
-      try {
-        interior_->restore(in.read_doubles_under(group + "/interior"));
-        heat_from_fluid_ = in.read_scalar(group + "/heat_from_fluid");
-      } catch (const std::invalid_argument& e) {
-        throw InputError(SourceLocation{in.path(), 0, 0},
-                         "checkpoint interiors of '" + name() + "' do not fit this flowsheet: " + e.what());
-      }
-    }
     const double saved = in.read_scalar(group + "/nominal_step");
     if (saved != nominal_step_)
       log::warning(name() + ": the checkpoint ran with time step " + fmt(saved) + " s, continuing with " +
@@ -418,14 +367,15 @@ class ParticleBed final : public Component {
 
   void initialize(double t) override {
     system_->set_time(t);
-    if (surroundings_ && !interior_)
+    if (thermal_ ? (thermal_->has_surroundings() && !thermal_->resolved()) : surroundings_given_)
       log::warning(name() + ": the connected surroundings are not used: without thermal.interior the particles exchange "
                             "no heat with the fluid (and the bed computes no drag of its own)");
   }
 
   void receive(const std::string& port, std::shared_ptr<const PortData> data) override {
     if (port != "surroundings") return Component::receive(port, std::move(data));
-    surroundings_ = std::static_pointer_cast<const SurroundingsData>(data);
+    surroundings_given_ = true;
+    if (thermal_) thermal_->set_surroundings(std::static_pointer_cast<const SurroundingsData>(data));
   }
 
   std::shared_ptr<const PortData> publish(const std::string& port) override {
@@ -451,32 +401,8 @@ class ParticleBed final : public Component {
       auto s = std::make_shared<SourcesData>();
       s->positions.resize(n);
       for (std::size_t i = 0; i < n; ++i) s->positions[i] = st.position()[i].array();
-      if (!interior_) {
-        s->reset(n);  // lumped particles exchange nothing with the fluid
-        return s;
-      }
-      sync_interiors();
-      const ParticleAmounts taken = interior_->take_sources();
-      const auto slot = st.field(slot_);
-      s->reset(n);
-      for (std::size_t i = 0; i < n; ++i) s->heat[i] = taken.heat[static_cast<std::size_t>(slot[i])];
-      for (const auto& [species, m] : taken.mass) {
-        auto& into = s->mass[species];
-        into.assign(n, 0.0);
-        for (std::size_t i = 0; i < n; ++i) into[i] = m[static_cast<std::size_t>(slot[i])];
-      }
-      // and what the particles that left since the last exchange gave, where they left
-      const std::size_t d = departed_.size();
-      s->positions.insert(s->positions.end(), departed_positions_.begin(), departed_positions_.end());
-      s->heat.insert(s->heat.end(), departed_.heat.begin(), departed_.heat.end());
-      for (auto& [species, m] : s->mass) m.resize(n + d, 0.0);
-      for (const auto& [species, m] : departed_.mass) {
-        auto& into = s->mass[species];
-        into.resize(n + d, 0.0);
-        for (std::size_t j = 0; j < d; ++j) into[n + j] = m[j];
-      }
-      departed_ = {};
-      departed_positions_.clear();
+      if (thermal_) thermal_->take_sources(*s);
+      else s->reset(n);  // no heat of their own: nothing for the fluid
       return s;
     }
     return Component::publish(port);
@@ -495,15 +421,8 @@ class ParticleBed final : public Component {
        << st.integrate << ", thread reduction " << st.reduce;
     lines.push_back(os.str());
     lines.push_back(system_->time_step_report().message);
-    if (interior_) {
-      std::ostringstream h;
-      h.precision(6);
-      h << "interiors: heat from the fluid " << heat_from_fluid_ << " J, from the walls " << heat_from_walls_
-        << " J; released with " << interior_->mass_released_total() << " kg of mass: " << interior_->heat_released_total() << " J";
-      lines.push_back(h.str());
-      for (const auto& proc : interior_->processes())
-        for (auto& line : proc->summary()) lines.push_back(std::move(line));
-    }
+    if (thermal_)
+      for (auto& line : thermal_->summary()) lines.push_back(std::move(line));
     return lines;
   }
 
@@ -663,7 +582,7 @@ class ParticleBed final : public Component {
         add_list(q, spec, rng);
       }
       if (thermal_ && q.given("temperature")) {
-        auto T = system_->particles().field(temperature_);
+        auto T = system_->particles().field(thermal_->temperature_field());
         for (std::size_t i = first; i < system_->particles().size(); ++i) T[i] = q.quantity("temperature");
       }
     }
@@ -744,281 +663,6 @@ class ParticleBed final : public Component {
     nominal_step_ = system_->time_step();
     if (rep.unstable) p.fail("time_step", rep.message);
     if (rep.warn) log::warning(name() + ": " + rep.message);
-  }
-
-  void setup_thermal(const Parameters& p) {
-    const Parameters t = p.nested("thermal");
-    dem::ThermalSettings ts;
-    ts.conduction = t.boolean("conduction");
-    ts.radiation = t.boolean("radiation");
-    ts.radiation_reach = t.quantity("radiation_reach");
-    thermal_every_ = t.integer("every");
-    const auto& mats = system_->materials();
-    for (std::size_t m = 0; m < mats.size(); ++m) {
-      const dem::Material& mt = mats[m];
-      if (!(mt.heat_capacity > 0.0))
-        p.fail("thermal", "thermal DEM needs 'heat_capacity' of material '" + mt.name + "'");
-      if (ts.conduction && !(mt.conductivity > 0.0))
-        p.fail("thermal", "contact conduction needs 'conductivity' of material '" + mt.name + "'");
-      if (ts.radiation && !(mt.emissivity > 0.0))
-        p.fail("thermal", "radiation needs 'emissivity' of material '" + mt.name + "'");
-    }
-    wall_temperature_.assign(system_->wall_count(), std::numeric_limits<double>::quiet_NaN());
-    if (t.given("wall_temperatures")) {
-      const Config map = t.node("wall_temperatures");
-      if (!map.is_map()) t.fail("wall_temperatures", "'wall_temperatures' must be a map {wall name: temperature}");
-      std::vector<std::string> names;
-      for (std::size_t w = 0; w < system_->wall_count(); ++w) names.push_back(system_->wall(w).name);
-      for (const auto& key : map.keys()) {
-        bool found = false;
-        for (std::size_t w = 0; w < system_->wall_count(); ++w)
-          if (system_->wall(w).name == key) {
-            wall_temperature_[w] = map[key].quantity("K");
-            found = true;
-          }
-        if (!found) map[key].fail("no wall named '" + key + "'; " + suggest(key, names));
-      }
-    }
-    temperature_ = system_->particles().add_field("T_surface", 1, t.quantity("temperature"));
-    thermal_ = std::make_unique<dem::ThermalExchange>(ts);
-  }
-
-  // Explicit update of the lumped temperatures, m c_p dT/dt = Q, sub-cycled with frozen
-  // geometry when the contacts' conductances demand a shorter step than dt.
-  void update_temperatures(double dt) {
-    if (interior_) return update_interiors(dt);
-    auto& st = system_->particles();
-    const std::size_t n = st.size();
-    heat_.resize(n);
-    auto T = st.field(temperature_);
-    double done = 0.0;
-    while (done < dt) {
-      thermal_->heat_flow(*system_, T, wall_temperature_, heat_);
-      double h = dt - done;
-      const double k = thermal_->stiffness();
-      if (k * h > 0.5) h = 0.5 / k;
-      double wall_heat = 0.0;
-      for (std::size_t i = 0; i < n; ++i) {
-        const double cap = st.mass()[i] * system_->materials()[static_cast<std::size_t>(st.material()[i])].heat_capacity;
-        T[i] += h * heat_[i] / cap;
-        wall_heat += heat_[i];
-      }
-      heat_from_walls_ += h * wall_heat;
-      done += h;
-      if (!std::isfinite(wall_heat))
-        throw SimulationError(name(), "temperature", "thermal DEM", system_->time(), "non-finite heat flow");
-    }
-  }
-
-  // One interior model per particle (seed energy equation), hosted by particle::InteriorBatch
-  // with the processes of thermal.interior. The interiors are found through the DEM field
-  // interior_slot, which follows every re-sort; when particles come (inflow) or go (out of
-  // the domain) the host appends and compacts them (sync_interiors()). Without
-  // interior.material each particle's cells take the constant density, heat_capacity and
-  // conductivity of its DEM material.
-  void setup_interior(const Parameters& t, const BuildContext& ctx) {
-    const Parameters q = t.nested("interior");
-    auto& st = system_->particles();
-    const std::size_t n = st.size();
-    particle::HeatConductionOptions o;
-    o.scheme = *particle::parse_time_scheme(q.string("scheme"));
-    o.component = name();
-    const thermo::CondensedPhase* material = nullptr;
-    if (q.given("material")) {
-      const std::string m = q.string("material");
-      if (!ctx.condensed->contains(m)) q.fail("material", "unknown material '" + m + "'; " + suggest(m, ctx.condensed->names()));
-      material = &ctx.condensed->get(m);
-    } else {
-      const dem::Material& m = system_->materials()[0];
-      own_material_ = std::make_unique<thermo::CondensedPhase>(
-          thermo::CondensedPhase::constant(m.name, m.density, m.heat_capacity, m.conductivity));
-      material = own_material_.get();
-    }
-    interior_ = std::make_unique<particle::InteriorBatch>(particle::Shape::Sphere, static_cast<std::size_t>(q.integer("cells")),
-                                                          n, *material, o);
-    auto& b = *interior_;
-    dem_material_ = b.state().add("particles/bed/material", particle::StateExtent::Particle, 1, 0.0);
-    dem_id_ = b.state().add("particles/bed/id", particle::StateExtent::Particle, 1, -1.0);
-    slot_ = st.add_field("interior_slot", 1, -1.0);
-    auto slot = st.field(slot_);
-    for (std::size_t i = 0; i < n; ++i) {
-      slot[i] = static_cast<double>(i);
-      set_up_interior(i, i);
-    }
-    if (q.given("processes")) {
-      b.add_processes(q.node("processes"), {name(), ctx.species, ctx.condensed});
-      for (const auto& proc : b.processes())
-        if (!inflows_.empty() && !proc->follows_particles())
-          q.fail("processes", "the process '" + proc->type() + "' cannot follow particles into the bed yet, so it does "
-                              "not work with an inflow");
-    }
-    if (!q.given("material")) {
-      if (b.processes().empty()) {
-        b.use_constant_properties();  // the cells' rho cp and k as set per particle
-      } else {
-        // The processes adjust each particle's constant base from its DEM material.
-        b.set_base_properties([this](const double*, std::size_t count, double* rho_cp, double* k) {
-          const auto mat = interior_->state().values(dem_material_);
-          const std::size_t cells = interior_->cells();
-          for (std::size_t j = 0; j < count; ++j) {
-            const dem::Material& m = system_->materials()[static_cast<std::size_t>(mat[j / cells])];
-            rho_cp[j] = m.density * m.heat_capacity;
-            k[j] = m.conductivity;
-          }
-        });
-      }
-    }
-    heat_transfer_ = HeatTransferModel::parse(t.nested("heat_transfer"));
-    b.heat().update_outputs();
-    centre_ = st.add_field("T_centre", 1);
-    copy_interior_outputs();
-  }
-
-  // Interior k takes store particle i as it is now: radius, uniform temperature, material.
-  void set_up_interior(std::size_t i, std::size_t k) {
-    auto& st = system_->particles();
-    auto& heat = interior_->heat();
-    const dem::Material& m = system_->materials()[static_cast<std::size_t>(st.material()[i])];
-    heat.radius()[k] = st.radius()[i];
-    const double T = st.field(temperature_)[i];
-    for (std::size_t c = 0; c < heat.cells(); ++c) {
-      heat.temperature()[heat.index(k, c)] = T;
-      heat.rho_cp()[heat.index(k, c)] = m.density * m.heat_capacity;
-      heat.conductivity()[heat.index(k, c)] = m.conductivity;
-    }
-    interior_->state().values(dem_material_)[k] = static_cast<double>(st.material()[i]);
-    interior_->state().values(dem_id_)[k] = static_cast<double>(st.id()[i]);
-  }
-
-  // What the interiors of particles that left the domain gave the fluid since the last
-  // exchange stays with the fluid, at the place the DEM lost them.
-  void keep_departed_sources(const std::vector<std::size_t>& order) {
-    std::vector<char> kept(interior_->size(), 0);
-    for (std::size_t k : order) kept[k] = 1;
-    const auto& pending = interior_->pending_sources();
-    const auto ids = interior_->state().values(dem_id_);
-    for (std::size_t k = 0; k < kept.size(); ++k) {
-      if (kept[k]) continue;
-      Position where{0.0, 0.0, 0.0};
-      for (auto it = system_->lost_particles().rbegin(); it != system_->lost_particles().rend(); ++it)
-        if (static_cast<double>(it->id) == ids[k]) {
-          where = it->position.array();
-          break;
-        }
-      const std::size_t j = departed_.size();
-      departed_positions_.push_back(where);
-      departed_.heat.push_back(0.0);
-      for (auto& [_, m] : departed_.mass) m.push_back(0.0);
-      departed_.add_heat(j, pending.heat[k]);
-      for (const auto& [species, m] : pending.mass) departed_.add_mass(species, j, m[k]);
-    }
-  }
-
-  // Newcomers (slot -1) get interiors; interiors of particles that left are dropped; the
-  // interiors are then in the order of the store (slot i = i).
-  void sync_interiors() {
-    auto& st = system_->particles();
-    auto slot = st.field(slot_);
-    const std::size_t n = st.size();
-    std::size_t fresh = 0;
-    for (std::size_t i = 0; i < n; ++i) fresh += slot[i] < 0.0;
-    if (fresh == 0 && n == interior_->size()) return;
-    try {
-      std::size_t next = interior_->size();
-      if (fresh > 0) interior_->append(fresh);
-      std::vector<std::size_t> order(n);
-      for (std::size_t i = 0; i < n; ++i) {
-        if (slot[i] < 0.0) {
-          set_up_interior(i, next);
-          slot[i] = static_cast<double>(next++);
-        }
-        order[i] = static_cast<std::size_t>(slot[i]);
-      }
-      keep_departed_sources(order);
-      interior_->select(order);
-    } catch (const std::logic_error& e) {
-      throw SimulationError(name(), "particles", "interiors", system_->time(), e.what());
-    }
-    for (std::size_t i = 0; i < n; ++i) slot[i] = static_cast<double>(i);
-    interior_->heat().update_outputs();
-  }
-
-  void copy_interior_outputs() {
-    auto& st = system_->particles();
-    auto T = st.field(temperature_);
-    auto Tc = st.field(centre_);
-    const auto slot = st.field(slot_);
-    const auto& heat = interior_->heat();
-    for (std::size_t i = 0; i < st.size(); ++i) {
-      const auto k = static_cast<std::size_t>(slot[i]);
-      T[i] = heat.surface_temperature()[k];
-      Tc[i] = heat.centre_temperature()[k];
-    }
-  }
-
-  // The fluid around every particle from the surroundings port (one batched sample at the
-  // particles' positions, relative to their velocities), held over an interior update.
-  void set_interior_surroundings() {
-    if (!surroundings_) return;  // none: the surfaces exchange heat only with contacts and neighbours
-    auto& st = system_->particles();
-    const std::size_t n = st.size();
-    positions_.resize(n);
-    velocities_.resize(n);
-    for (std::size_t i = 0; i < n; ++i) {
-      positions_[i] = st.position()[i].array();
-      velocities_[i] = st.velocity()[i].array();
-    }
-    // after sync_interiors() slot i = i: the store's order is the interiors' order
-    const auto& heat = interior_->heat();
-    sample_surroundings(*surroundings_, positions_, velocities_, heat.radius(), heat.surface_temperature(), heat_transfer_,
-                        interior_->environment(), samples_);
-  }
-
-  // The surface fluxes of contacts and radiation, held over each interior step; the step
-  // is cut so that no outer cell receives more than half its heat capacity per kelvin of
-  // contact temperature difference (the explicit part of the coupling stays stable). The
-  // fluid's share of the surface heat goes to the sources; the contacts' does not.
-  void update_interiors(double dt) {
-    sync_interiors();
-    auto& st = system_->particles();
-    const std::size_t n = st.size();
-    heat_.resize(n);
-    auto& b = *interior_;
-    auto& heat = b.heat();
-    set_interior_surroundings();
-    const double four_pi = 4.0 * std::numbers::pi;
-    const double t0 = system_->time() - dt;
-    double done = 0.0;
-    while (done < dt) {
-      copy_interior_outputs();
-      thermal_->heat_flow(*system_, st.field(temperature_), wall_temperature_, heat_);
-      double h = dt - done;
-      double stiff = 0.0;
-      std::fill(heat.extra_heat_flux().begin(), heat.extra_heat_flux().end(), 0.0);
-      double wall_heat = 0.0;
-      for (std::size_t i = 0; i < n; ++i) {
-        const double R = heat.radius()[i];
-        heat.extra_heat_flux()[i] = -heat_[i] / (four_pi * R * R);
-        const double outer = four_pi * heat.grid().cell_volume(heat.cells() - 1, R) * heat.rho_cp()[heat.index(i, heat.cells() - 1)];
-        stiff = std::max(stiff, thermal_->conductance(i) / outer);
-        wall_heat += heat_[i];
-      }
-      if (stiff * h > 0.5) h = 0.5 / stiff;
-      b.step(t0 + done, h);
-      // The host booked all surface heat as taken from the fluid; the contacts' is not.
-      auto& pending = b.pending_sources().heat;
-      for (std::size_t i = 0; i < n; ++i) {
-        pending[i] += heat_[i] * h;
-        heat_from_fluid_ += heat.surface_heat()[i] - heat_[i] * h;
-      }
-      heat_from_walls_ += h * wall_heat;
-      done += h;
-    }
-    copy_interior_outputs();
-    // One radius: a particle whose interior shrank (melting, burning) shrinks in the DEM.
-    for (std::size_t i = 0; i < n; ++i)
-      if (heat.radius()[i] != st.radius()[i])
-        st.set_radius(i, heat.radius()[i], system_->materials()[static_cast<std::size_t>(st.material()[i])].density);
   }
 
   // External forces a receiver wrote into the slot of the last `particles` exchange, by
@@ -1122,7 +766,7 @@ class ParticleBed final : public Component {
       f.blocked += want - done;
     }
     if (thermal_ && f.temperature) {
-      auto T = system_->particles().field(temperature_);
+      auto T = system_->particles().field(thermal_->temperature_field());
       for (std::size_t i = first; i < system_->particles().size(); ++i) T[i] = *f.temperature;
     }
     if (done > 0 && !inflow_step_checked_) {
@@ -1179,23 +823,8 @@ class ParticleBed final : public Component {
   double nominal_step_ = 0.0;
   double max_initial_overlap_ = 0.0;
   std::size_t losses_reported_ = 0;
-  std::unique_ptr<dem::ThermalExchange> thermal_;
-  dem::FieldId temperature_;
-  long thermal_every_ = 100;
-  std::vector<double> wall_temperature_, heat_;
-  double heat_from_walls_ = 0.0;
-  std::unique_ptr<thermo::CondensedPhase> own_material_;  // interiors without interior.material
-  std::unique_ptr<particle::InteriorBatch> interior_;
-  particle::InteriorState::Id dem_material_ = 0, dem_id_ = 0;  // each interior's DEM material index and particle id
-  ParticleAmounts departed_;                // sources of interiors whose particles left, until the next exchange
-  std::vector<Position> departed_positions_;
-  dem::FieldId centre_, slot_;
-  HeatTransferModel heat_transfer_;
-  std::shared_ptr<const SurroundingsData> surroundings_;
-  std::vector<Position> positions_;
-  std::vector<std::array<double, 3>> velocities_;
-  std::vector<FluidSample> samples_;
-  double heat_from_fluid_ = 0.0;  // J the fluid gave the particles' surfaces since the start
+  std::unique_ptr<BedThermal> thermal_;
+  bool surroundings_given_ = false;
   std::shared_ptr<std::vector<std::array<double, 3>>> force_slot_;  // of the last particles exchange
   std::vector<std::int64_t> force_ids_;
   std::vector<Inflow> inflows_;

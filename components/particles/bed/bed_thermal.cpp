@@ -1,0 +1,418 @@
+#include "components/particles/bed/bed_thermal.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numbers>
+#include <sstream>
+
+#include "core/error.hpp"
+#include "core/strings.hpp"
+#include "io/particle_vtk_writer.hpp"
+#include "thermo/condensed_phase.hpp"
+
+namespace xdem::plugins {
+
+using flowsheet::BuildContext;
+using flowsheet::HeatTransferModel;
+using flowsheet::SourcesData;
+using flowsheet::sample_surroundings;
+
+BedThermal::~BedThermal() = default;
+
+BedThermal::BedThermal(dem::System& system, const Parameters& p, std::string component)
+  : system_(system), name_(std::move(component)) {
+  const Parameters t = p.nested("thermal");
+  dem::ThermalSettings ts;
+  ts.conduction = t.boolean("conduction");
+  ts.radiation = t.boolean("radiation");
+  ts.radiation_reach = t.quantity("radiation_reach");
+  every_ = t.integer("every");
+  const auto& mats = system_.materials();
+  for (std::size_t m = 0; m < mats.size(); ++m) {
+    const dem::Material& mt = mats[m];
+    if (!(mt.heat_capacity > 0.0))
+      p.fail("thermal", "thermal DEM needs 'heat_capacity' of material '" + mt.name + "'");
+    if (ts.conduction && !(mt.conductivity > 0.0))
+      p.fail("thermal", "contact conduction needs 'conductivity' of material '" + mt.name + "'");
+    if (ts.radiation && !(mt.emissivity > 0.0))
+      p.fail("thermal", "radiation needs 'emissivity' of material '" + mt.name + "'");
+  }
+  wall_temperature_.assign(system_.wall_count(), std::numeric_limits<double>::quiet_NaN());
+  if (t.given("wall_temperatures")) {
+    const Config map = t.node("wall_temperatures");
+    if (!map.is_map()) t.fail("wall_temperatures", "'wall_temperatures' must be a map {wall name: temperature}");
+    std::vector<std::string> names;
+    for (std::size_t w = 0; w < system_.wall_count(); ++w) names.push_back(system_.wall(w).name);
+    for (const auto& key : map.keys()) {
+      bool found = false;
+      for (std::size_t w = 0; w < system_.wall_count(); ++w)
+        if (system_.wall(w).name == key) {
+          wall_temperature_[w] = map[key].quantity("K");
+          found = true;
+        }
+      if (!found) map[key].fail("no wall named '" + key + "'; " + suggest(key, names));
+    }
+  }
+  temperature_ = system_.particles().add_field("T_surface", 1, t.quantity("temperature"));
+  thermal_ = std::make_unique<dem::ThermalExchange>(ts);
+}
+
+// Explicit update of the lumped temperatures, m c_p dT/dt = Q, sub-cycled with frozen
+// geometry when the contacts' conductances demand a shorter step than dt.
+void BedThermal::update(double dt) {
+  if (interior_) return update_interiors(dt);
+  auto& st = system_.particles();
+  const std::size_t n = st.size();
+  heat_.resize(n);
+  auto T = st.field(temperature_);
+  double done = 0.0;
+  while (done < dt) {
+    thermal_->heat_flow(system_, T, wall_temperature_, heat_);
+    double h = dt - done;
+    const double k = thermal_->stiffness();
+    if (k * h > 0.5) h = 0.5 / k;
+    double wall_heat = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double cap = st.mass()[i] * system_.materials()[static_cast<std::size_t>(st.material()[i])].heat_capacity;
+      T[i] += h * heat_[i] / cap;
+      wall_heat += heat_[i];
+    }
+    heat_from_walls_ += h * wall_heat;
+    done += h;
+    if (!std::isfinite(wall_heat))
+      throw SimulationError(name_, "temperature", "thermal DEM", system_.time(), "non-finite heat flow");
+  }
+}
+
+// One interior model per particle (seed energy equation), hosted by particle::InteriorBatch
+// with the processes of thermal.interior. The interiors are found through the DEM field
+// interior_slot, which follows every re-sort; when particles come (inflow) or go (out of
+// the domain) the host appends and compacts them (sync_interiors()). Without
+// interior.material each particle's cells take the constant density, heat_capacity and
+// conductivity of its DEM material.
+void BedThermal::setup_interior(const Parameters& t, const flowsheet::BuildContext& ctx, bool inflows) {
+  const Parameters q = t.nested("interior");
+  auto& st = system_.particles();
+  const std::size_t n = st.size();
+  particle::HeatConductionOptions o;
+  o.scheme = *particle::parse_time_scheme(q.string("scheme"));
+  o.component = name_;
+  const thermo::CondensedPhase* material = nullptr;
+  if (q.given("material")) {
+    const std::string m = q.string("material");
+    if (!ctx.condensed->contains(m)) q.fail("material", "unknown material '" + m + "'; " + suggest(m, ctx.condensed->names()));
+    material = &ctx.condensed->get(m);
+  } else {
+    const dem::Material& m = system_.materials()[0];
+    own_material_ = std::make_unique<thermo::CondensedPhase>(
+        thermo::CondensedPhase::constant(m.name, m.density, m.heat_capacity, m.conductivity));
+    material = own_material_.get();
+  }
+  interior_ = std::make_unique<particle::InteriorBatch>(particle::Shape::Sphere, static_cast<std::size_t>(q.integer("cells")),
+                                                        n, *material, o);
+  auto& b = *interior_;
+  dem_material_ = b.state().add("particles/bed/material", particle::StateExtent::Particle, 1, 0.0);
+  dem_id_ = b.state().add("particles/bed/id", particle::StateExtent::Particle, 1, -1.0);
+  slot_ = st.add_field("interior_slot", 1, -1.0);
+  auto slot = st.field(slot_);
+  for (std::size_t i = 0; i < n; ++i) {
+    slot[i] = static_cast<double>(i);
+    set_up_interior(i, i);
+  }
+  if (q.given("processes")) {
+    b.add_processes(q.node("processes"), {name_, ctx.species, ctx.condensed});
+    for (const auto& proc : b.processes())
+      if (inflows && !proc->follows_particles())
+        q.fail("processes", "the process '" + proc->type() + "' cannot follow particles into the bed yet, so it does "
+                            "not work with an inflow");
+  }
+  if (!q.given("material")) {
+    if (b.processes().empty()) {
+      b.use_constant_properties();  // the cells' rho cp and k as set per particle
+    } else {
+      // The processes adjust each particle's constant base from its DEM material.
+      b.set_base_properties([this](const double*, std::size_t count, double* rho_cp, double* k) {
+        const auto mat = interior_->state().values(dem_material_);
+        const std::size_t cells = interior_->cells();
+        for (std::size_t j = 0; j < count; ++j) {
+          const dem::Material& m = system_.materials()[static_cast<std::size_t>(mat[j / cells])];
+          rho_cp[j] = m.density * m.heat_capacity;
+          k[j] = m.conductivity;
+        }
+      });
+    }
+  }
+  heat_transfer_ = HeatTransferModel::parse(t.nested("heat_transfer"));
+  b.heat().update_outputs();
+  centre_ = st.add_field("T_centre", 1);
+  copy_interior_outputs();
+}
+
+// Interior k takes store particle i as it is now: radius, uniform temperature, material.
+void BedThermal::set_up_interior(std::size_t i, std::size_t k) {
+  auto& st = system_.particles();
+  auto& heat = interior_->heat();
+  const dem::Material& m = system_.materials()[static_cast<std::size_t>(st.material()[i])];
+  heat.radius()[k] = st.radius()[i];
+  const double T = st.field(temperature_)[i];
+  for (std::size_t c = 0; c < heat.cells(); ++c) {
+    heat.temperature()[heat.index(k, c)] = T;
+    heat.rho_cp()[heat.index(k, c)] = m.density * m.heat_capacity;
+    heat.conductivity()[heat.index(k, c)] = m.conductivity;
+  }
+  interior_->state().values(dem_material_)[k] = static_cast<double>(st.material()[i]);
+  interior_->state().values(dem_id_)[k] = static_cast<double>(st.id()[i]);
+}
+
+// What the interiors of particles that left the domain gave the fluid since the last
+// exchange stays with the fluid, at the place the DEM lost them.
+void BedThermal::keep_departed_sources(const std::vector<std::size_t>& order) {
+  std::vector<char> kept(interior_->size(), 0);
+  for (std::size_t k : order) kept[k] = 1;
+  const auto& pending = interior_->pending_sources();
+  const auto ids = interior_->state().values(dem_id_);
+  for (std::size_t k = 0; k < kept.size(); ++k) {
+    if (kept[k]) continue;
+    flowsheet::Position where{0.0, 0.0, 0.0};
+    for (auto it = system_.lost_particles().rbegin(); it != system_.lost_particles().rend(); ++it)
+      if (static_cast<double>(it->id) == ids[k]) {
+        where = it->position.array();
+        break;
+      }
+    const std::size_t j = departed_.size();
+    departed_positions_.push_back(where);
+    departed_.heat.push_back(0.0);
+    for (auto& [_, m] : departed_.mass) m.push_back(0.0);
+    departed_.add_heat(j, pending.heat[k]);
+    for (const auto& [species, m] : pending.mass) departed_.add_mass(species, j, m[k]);
+  }
+}
+
+// Newcomers (slot -1) get interiors; interiors of particles that left are dropped; the
+// interiors are then in the order of the store (slot i = i).
+void BedThermal::sync_interiors() {
+  auto& st = system_.particles();
+  auto slot = st.field(slot_);
+  const std::size_t n = st.size();
+  std::size_t fresh = 0;
+  for (std::size_t i = 0; i < n; ++i) fresh += slot[i] < 0.0;
+  if (fresh == 0 && n == interior_->size()) return;
+  try {
+    std::size_t next = interior_->size();
+    if (fresh > 0) interior_->append(fresh);
+    std::vector<std::size_t> order(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      if (slot[i] < 0.0) {
+        set_up_interior(i, next);
+        slot[i] = static_cast<double>(next++);
+      }
+      order[i] = static_cast<std::size_t>(slot[i]);
+    }
+    keep_departed_sources(order);
+    interior_->select(order);
+  } catch (const std::logic_error& e) {
+    throw SimulationError(name_, "particles", "interiors", system_.time(), e.what());
+  }
+  for (std::size_t i = 0; i < n; ++i) slot[i] = static_cast<double>(i);
+  interior_->heat().update_outputs();
+}
+
+void BedThermal::copy_interior_outputs() {
+  auto& st = system_.particles();
+  auto T = st.field(temperature_);
+  auto Tc = st.field(centre_);
+  const auto slot = st.field(slot_);
+  const auto& heat = interior_->heat();
+  for (std::size_t i = 0; i < st.size(); ++i) {
+    const auto k = static_cast<std::size_t>(slot[i]);
+    T[i] = heat.surface_temperature()[k];
+    Tc[i] = heat.centre_temperature()[k];
+  }
+}
+
+// The fluid around every particle from the surroundings port (one batched sample at the
+// particles' positions, relative to their velocities), held over an interior update.
+void BedThermal::set_interior_surroundings() {
+  if (!surroundings_) return;  // none: the surfaces exchange heat only with contacts and neighbours
+  auto& st = system_.particles();
+  const std::size_t n = st.size();
+  positions_.resize(n);
+  velocities_.resize(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    positions_[i] = st.position()[i].array();
+    velocities_[i] = st.velocity()[i].array();
+  }
+  // after sync_interiors() slot i = i: the store's order is the interiors' order
+  const auto& heat = interior_->heat();
+  sample_surroundings(*surroundings_, positions_, velocities_, heat.radius(), heat.surface_temperature(), heat_transfer_,
+                      interior_->environment(), samples_);
+}
+
+// The surface fluxes of contacts and radiation, held over each interior step; the step
+// is cut so that no outer cell receives more than half its heat capacity per kelvin of
+// contact temperature difference (the explicit part of the coupling stays stable). The
+// fluid's share of the surface heat goes to the sources; the contacts' does not.
+void BedThermal::update_interiors(double dt) {
+  sync_interiors();
+  auto& st = system_.particles();
+  const std::size_t n = st.size();
+  heat_.resize(n);
+  auto& b = *interior_;
+  auto& heat = b.heat();
+  set_interior_surroundings();
+  const double four_pi = 4.0 * std::numbers::pi;
+  const double t0 = system_.time() - dt;
+  double done = 0.0;
+  while (done < dt) {
+    copy_interior_outputs();
+    thermal_->heat_flow(system_, st.field(temperature_), wall_temperature_, heat_);
+    double h = dt - done;
+    double stiff = 0.0;
+    std::fill(heat.extra_heat_flux().begin(), heat.extra_heat_flux().end(), 0.0);
+    double wall_heat = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      const double R = heat.radius()[i];
+      heat.extra_heat_flux()[i] = -heat_[i] / (four_pi * R * R);
+      const double outer = four_pi * heat.grid().cell_volume(heat.cells() - 1, R) * heat.rho_cp()[heat.index(i, heat.cells() - 1)];
+      stiff = std::max(stiff, thermal_->conductance(i) / outer);
+      wall_heat += heat_[i];
+    }
+    if (stiff * h > 0.5) h = 0.5 / stiff;
+    b.step(t0 + done, h);
+    // The host booked all surface heat as taken from the fluid; the contacts' is not.
+    auto& pending = b.pending_sources().heat;
+    for (std::size_t i = 0; i < n; ++i) {
+      pending[i] += heat_[i] * h;
+      heat_from_fluid_ += heat.surface_heat()[i] - heat_[i] * h;
+    }
+    heat_from_walls_ += h * wall_heat;
+    done += h;
+  }
+  copy_interior_outputs();
+  // One radius: a particle whose interior shrank (melting, burning) shrinks in the DEM.
+  for (std::size_t i = 0; i < n; ++i)
+    if (heat.radius()[i] != st.radius()[i])
+      st.set_radius(i, heat.radius()[i], system_.materials()[static_cast<std::size_t>(st.material()[i])].density);
+}
+
+
+void BedThermal::take_sources(SourcesData& s) {
+  auto& st = system_.particles();
+  const std::size_t n = st.size();
+  s.reset(n);
+  if (!interior_) return;  // lumped particles exchange nothing with the fluid
+  sync_interiors();
+  const ParticleAmounts taken = interior_->take_sources();
+  for (std::size_t i = 0; i < n; ++i) s.heat[i] = taken.heat[slot_of(i)];
+  for (const auto& [species, m] : taken.mass) {
+    auto& into = s.mass[species];
+    into.assign(n, 0.0);
+    for (std::size_t i = 0; i < n; ++i) into[i] = m[slot_of(i)];
+  }
+  // and what the particles that left since the last exchange gave, where they left
+  const std::size_t d = departed_.size();
+  s.positions.insert(s.positions.end(), departed_positions_.begin(), departed_positions_.end());
+  s.heat.insert(s.heat.end(), departed_.heat.begin(), departed_.heat.end());
+  for (auto& [species, m] : s.mass) m.resize(n + d, 0.0);
+  for (const auto& [species, m] : departed_.mass) {
+    auto& into = s.mass[species];
+    into.resize(n + d, 0.0);
+    for (std::size_t j = 0; j < d; ++j) into[n + j] = m[j];
+  }
+  departed_ = {};
+  departed_positions_.clear();
+}
+
+std::optional<double> BedThermal::probe(const std::string& q) const {
+  const auto& ps = system_.particles();
+  if (q == "heat_from_walls") return heat_from_walls_;
+  if (q == "mean_temperature") {
+    const auto T = ps.field(temperature_);
+    double mt = 0.0, m = 0.0;
+    for (std::size_t i = 0; i < ps.size(); ++i) {
+      mt += ps.mass()[i] * T[i];
+      m += ps.mass()[i];
+    }
+    return m > 0.0 ? mt / m : 0.0;
+  }
+  if (q == "particle0_T" || q == "particle1_T") {
+    const auto i = ps.find(q == "particle0_T" ? 0 : 1);
+    if (!i) throw SimulationError(name_, q, q, system_.time(), "that particle is no longer in the bed");
+    return ps.field(temperature_)[*i];
+  }
+  if (q == "heat_from_fluid") {
+    if (!interior_)
+      throw SimulationError(name_, q, "probe " + name_ + "." + q, system_.time(),
+                            "the probe heat_from_fluid needs resolved interiors (thermal: {interior: ...})");
+    return heat_from_fluid_;
+  }
+  if (interior_)
+    for (const auto& proc : interior_->processes())
+      for (const auto& pq : proc->probes())
+        if (pq.name == q) {
+          const auto i = ps.find(0);
+          if (!i) throw SimulationError(name_, q, "particle 0", system_.time(), "particle 0 is no longer in the bed");
+          return proc->probe(q, slot_of(*i));
+        }
+  return std::nullopt;
+}
+
+std::vector<flowsheet::ProbeQuantity> BedThermal::process_probes() const {
+  std::vector<flowsheet::ProbeQuantity> out;
+  if (interior_)
+    for (const auto& proc : interior_->processes())
+      for (const auto& q : proc->probes()) out.push_back({q.name, q.unit, q.doc + " (particle 0)"});
+  return out;
+}
+
+void BedThermal::add_to_snapshot(io::ParticleSnapshot& out) const {
+  const auto& s = system_.particles();
+  const std::size_t n = s.size();
+  if (!interior_) {
+    // A lumped particle is isothermal: its centre is at its surface temperature.
+    const auto T = s.field(temperature_);
+    out.scalars.push_back({"T_centre", {T.begin(), T.end()}});
+    return;
+  }
+  for (const auto& proc : interior_->processes())
+    for (auto& [field, values] : proc->particle_fields()) {
+      std::vector<double> v(n);
+      for (std::size_t i = 0; i < n; ++i) v[i] = values.at(slot_of(i));
+      out.scalars.push_back({field, std::move(v)});
+    }
+}
+
+void BedThermal::save(StateWriter& out, const std::string& group) const {
+  out.write_scalar(group + "/heat_from_walls", heat_from_walls_);
+  if (!interior_) return;
+  for (const auto& [key, values] : interior_->save()) out.write(group + "/interior/" + key, values);
+  out.write_scalar(group + "/heat_from_fluid", heat_from_fluid_);
+}
+
+void BedThermal::restore(const StateReader& in, const std::string& group) {
+  heat_from_walls_ = in.read_scalar(group + "/heat_from_walls");
+  if (!interior_) return;
+  try {
+    interior_->restore(in.read_doubles_under(group + "/interior"));
+  } catch (const std::invalid_argument& e) {
+    throw InputError(SourceLocation{in.path(), 0, 0},
+                     "checkpoint interiors of '" + name_ + "' do not fit this flowsheet: " + e.what());
+  }
+  heat_from_fluid_ = in.read_scalar(group + "/heat_from_fluid");
+}
+
+std::vector<std::string> BedThermal::summary() const {
+  std::vector<std::string> lines;
+  if (!interior_) return lines;
+  std::ostringstream h;
+  h.precision(6);
+  h << "interiors: heat from the fluid " << heat_from_fluid_ << " J, from the walls " << heat_from_walls_
+    << " J; released with " << interior_->mass_released_total() << " kg of mass: " << interior_->heat_released_total() << " J";
+  lines.push_back(h.str());
+  for (const auto& proc : interior_->processes())
+    for (auto& line : proc->summary()) lines.push_back(std::move(line));
+  return lines;
+}
+
+}  // namespace xdem::plugins

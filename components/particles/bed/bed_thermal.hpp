@@ -1,0 +1,101 @@
+// The heat of a particles/bed: lumped particle temperatures (m cp dT/dt = Q) or each
+// particle's resolved interior (the seed's 1D energy equation, hosted by
+// particle::InteriorBatch with the processes of thermal.interior), heated through their
+// contacts (seed eq. nconduction), by radiation between neighbours (seed eq. nradiation),
+// by walls of fixed temperature, and, with resolved interiors, by the fluid of the bed's
+// `surroundings` port (convection by thermal.heat_transfer, relative to each particle's
+// velocity), whose share leaves through the `sources` port, per particle with its
+// position. The interiors follow particles that arrive (inflow) and leave (out of the
+// domain) through the DEM field interior_slot; a shrinking interior shrinks the particle
+// in the DEM. The YAML is the bed's `thermal` block:
+//   thermal: {temperature: 300 K, conduction: true, radiation: false, every: 100,
+//             wall_temperatures: {floor: 400 K},
+//             interior: {cells: 10, material: wood, processes: [{type: drying/thermal, moisture: 40 %}]},
+//             heat_transfer: {correlation: ranz_marshall}}
+#pragma once
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/particle_amounts.hpp"
+#include "dem/system.hpp"
+#include "dem/thermal.hpp"
+#include "flowsheet/component.hpp"
+#include "flowsheet/particle_surroundings.hpp"
+#include "particle/interior_batch.hpp"
+
+namespace xdem::io {
+struct ParticleSnapshot;
+}
+
+namespace xdem::thermo {
+class CondensedPhase;
+}
+
+namespace xdem::plugins {
+
+class BedThermal {
+ public:
+  // From the bed's parameters p (its `thermal` block); located errors for materials that
+  // lack what the chosen exchanges need and for unknown wall names.
+  BedThermal(dem::System& system, const Parameters& p, std::string component);
+  ~BedThermal();
+  // Resolve the interiors of the particles in the bed now (after insertion).
+  void setup_interior(const Parameters& thermal, const flowsheet::BuildContext& ctx, bool inflows);
+
+  bool resolved() const { return interior_ != nullptr; }
+  long every() const { return every_; }
+  dem::FieldId temperature_field() const { return temperature_; }
+  const std::vector<double>& wall_temperatures() const { return wall_temperature_; }
+
+  // Advances the temperatures by dt (every() DEM steps).
+  void update(double dt);
+  void set_surroundings(std::shared_ptr<const flowsheet::SurroundingsData> s) { surroundings_ = std::move(s); }
+  bool has_surroundings() const { return surroundings_ != nullptr; }
+  // What the particles gave the fluid since the last call, per particle of the store
+  // (then the particles that left, where they left), into s (positions already set).
+  void take_sources(flowsheet::SourcesData& s);
+
+  // A thermal probe (mean_temperature, particle0_T, particle1_T, heat_from_walls,
+  // heat_from_fluid, the processes' probes of particle 0); nullopt for another name.
+  std::optional<double> probe(const std::string& q) const;
+  std::vector<flowsheet::ProbeQuantity> process_probes() const;
+  // T_centre of lumped particles and the processes' fields, in the store's order.
+  void add_to_snapshot(io::ParticleSnapshot& out) const;
+  void save(StateWriter& out, const std::string& group) const;
+  void restore(const StateReader& in, const std::string& group);
+  std::vector<std::string> summary() const;
+
+ private:
+  void set_up_interior(std::size_t i, std::size_t k);
+  void keep_departed_sources(const std::vector<std::size_t>& order);
+  void sync_interiors();
+  void copy_interior_outputs();
+  void set_interior_surroundings();
+  void update_interiors(double dt);
+  std::size_t slot_of(std::size_t i) const { return static_cast<std::size_t>(system_.particles().field(slot_)[i]); }
+
+  dem::System& system_;
+  std::string name_;
+  std::unique_ptr<dem::ThermalExchange> thermal_;
+  dem::FieldId temperature_;
+  long every_ = 100;
+  std::vector<double> wall_temperature_, heat_;
+  double heat_from_walls_ = 0.0;
+  std::unique_ptr<thermo::CondensedPhase> own_material_;  // interiors without interior.material
+  std::unique_ptr<particle::InteriorBatch> interior_;
+  particle::InteriorState::Id dem_material_ = 0, dem_id_ = 0;  // each interior's DEM material index and particle id
+  ParticleAmounts departed_;  // sources of interiors whose particles left, until the next take
+  std::vector<flowsheet::Position> departed_positions_;
+  dem::FieldId centre_, slot_;
+  flowsheet::HeatTransferModel heat_transfer_;
+  std::shared_ptr<const flowsheet::SurroundingsData> surroundings_;
+  std::vector<flowsheet::Position> positions_;
+  std::vector<std::array<double, 3>> velocities_;
+  std::vector<flowsheet::FluidSample> samples_;
+  double heat_from_fluid_ = 0.0;  // J the fluid gave the particles' surfaces since the start
+};
+
+}  // namespace xdem::plugins
