@@ -21,12 +21,17 @@
 #include "core/error.hpp"
 #include "io/checkpoint.hpp"
 #include "io/pvd_series.hpp"
+#include "support/checkpoint_state.hpp"
+#include "support/located_error.hpp"
 #include "support/xdem_run.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
 
+using xdem::testing::check_identical;
+using xdem::testing::checkpoint_state;
+using xdem::testing::is_located;
 using xdem::testing::read_file;
 using xdem::testing::run_xdem;
 using Result = xdem::testing::RunResult;
@@ -42,41 +47,7 @@ std::vector<std::string> header_values(const fs::path& p, const std::string& pre
   return out;
 }
 
-// Every dataset under `group`, recursively, as path -> raw doubles (ints compared as doubles).
-void collect(const xdem::io::CheckpointReader& r, const std::string& group, std::map<std::string, std::vector<double>>& out) {
-  for (const auto& child : r.children(group)) {
-    const std::string path = group == "/" ? child : group + "/" + child;
-    if (r.is_group(path)) collect(r, path, out);
-    else {
-      try {
-        out[path] = r.read_doubles(path);
-      } catch (const xdem::InputError&) {
-        try {
-          for (auto v : r.read_ints(path)) out[path].push_back(static_cast<double>(v));
-        } catch (const xdem::InputError&) {
-          out[path] = {};
-        }
-      }
-    }
-  }
-}
-
 const std::string kSource = XDEM_SOURCE_DIR;
-
-// "<file>.yaml:<line>:<col>: error: <message>" with positive line and column.
-bool is_located(const std::string& message) {
-  const auto yaml = message.find(".yaml:");
-  if (yaml == std::string::npos) return false;
-  std::size_t pos = yaml + 6;
-  for (int field = 0; field < 2; ++field) {
-    const std::size_t start = pos;
-    while (pos < message.size() && std::isdigit(static_cast<unsigned char>(message[pos]))) ++pos;
-    if (pos == start || pos >= message.size() || message[pos] != ':' || std::stoi(message.substr(start, pos - start)) < 1)
-      return false;
-    ++pos;
-  }
-  return message.compare(pos, 8, " error: ") == 0 && message.size() > pos + 8;
-}
 
 }  // namespace
 
@@ -167,39 +138,13 @@ TEST_CASE("a restarted run continues bit-for-bit", "[cli]") {
   INFO(r.output);
   REQUIRE(r.status == 0);
 
-  std::map<std::string, std::vector<double>> a, b;
-  collect(xdem::io::CheckpointReader((full / "checkpoint_80s.h5").string()), "/", a);
-  collect(xdem::io::CheckpointReader((restarted / "checkpoint_80s.h5").string()), "/", b);
-  REQUIRE(a.size() == b.size());
+  const auto a = checkpoint_state(full / "checkpoint_80s.h5", "/");
   REQUIRE(a.count("components/wood/interior/heat") == 1);
-  for (const auto& [path, values] : a) {
-    INFO(path);
-    REQUIRE(b.count(path) == 1);
-    REQUIRE(values.size() == b[path].size());
-    CHECK(std::memcmp(values.data(), b[path].data(), values.size() * sizeof(double)) == 0);
-  }
+  check_identical(a, checkpoint_state(restarted / "checkpoint_80s.h5", "/"));
   CHECK(read_file(full / "probes.csv") == read_file(restarted / "probes.csv"));
   CHECK(read_file(full / "particles.pvd") == read_file(restarted / "particles.pvd"));
   fs::remove_all(full);
   fs::remove_all(restarted);
-}
-
-// The final state of every component, bit for bit, from the final checkpoint.
-std::map<std::string, std::vector<double>> component_states(const fs::path& checkpoint) {
-  std::map<std::string, std::vector<double>> all;
-  collect(xdem::io::CheckpointReader(checkpoint.string()), "components", all);
-  return all;
-}
-
-void check_identical(const std::map<std::string, std::vector<double>>& a, const std::map<std::string, std::vector<double>>& b) {
-  REQUIRE(a.size() == b.size());
-  REQUIRE_FALSE(a.empty());
-  for (const auto& [path, values] : a) {
-    INFO(path);
-    REQUIRE(b.count(path) == 1);
-    REQUIRE(values.size() == b.at(path).size());
-    CHECK(std::memcmp(values.data(), b.at(path).data(), values.size() * sizeof(double)) == 0);
-  }
 }
 
 // What a run computes does not depend on what it writes: the same flowsheet with no
@@ -223,13 +168,13 @@ TEST_CASE("the final state does not depend on the outputs", "[cli]") {
   };
   for (const auto& c : cases) {
     INFO(c.flowsheet);
-    std::vector<std::map<std::string, std::vector<double>>> states;
+    std::vector<xdem::testing::CheckpointState> states;
     for (std::size_t k = 0; k < c.settings.size(); ++k) {
       const fs::path out = scratch("outputs_" + std::to_string(k));
       const Result r = run_xdem("run " + kSource + "/" + c.flowsheet + " -q" + c.common + c.settings[k] + " -o '" + out.string() + "'");
       INFO(c.settings[k] << "\n" << r.output);
       REQUIRE(r.status == 0);
-      states.push_back(component_states(out / c.final_checkpoint));
+      states.push_back(checkpoint_state(out / c.final_checkpoint));
       fs::remove_all(out);
     }
     check_identical(states[0], states[1]);
