@@ -21,10 +21,20 @@ using flowsheet::component_registry;
 
 const char* direction_name(flowsheet::Direction d) { return d == flowsheet::Direction::Out ? "out" : "in"; }
 
+// Every registered type has a runnable example flowsheet beside its code (the contract
+// battery, tests/contract/, runs each one), so the reference points at it: the path is the
+// type's folder by the layout rule, relative to the source tree.
+std::string example_line(const std::string& folder, const std::string& name, bool markdown) {
+  const std::string path = folder + "/" + name + "/example.yaml";
+  if (markdown) return "**Example**: [`" + path + "`](../" + path + ")\n\n";
+  return "example: " + path + "\n\n";
+}
+
 std::string describe_component(const flowsheet::ComponentRegistry::Entry& e, bool markdown) {
   std::ostringstream os;
-  if (markdown) os << "## `" << e.name << "`\n\n" << e.doc << "\n\n**Parameters**\n\n```\n";
-  else os << e.name << "\n\n" << e.doc << "\n\nparameters:\n";
+  if (markdown) os << "## `" << e.name << "`\n\n" << e.doc << "\n\n" << example_line("components", e.name, true)
+                  << "**Parameters**\n\n```\n";
+  else os << e.name << "\n\n" << e.doc << "\n\n" << example_line("components", e.name, false) << "parameters:\n";
   os << e.schema->reference();
   if (markdown) os << "```\n\n**Ports**\n\n```\n";
   else os << "\nports:\n";
@@ -43,8 +53,9 @@ std::string describe_component(const flowsheet::ComponentRegistry::Entry& e, boo
 
 std::string describe_process(const particle::ProcessRegistry::Entry& e, bool markdown) {
   std::ostringstream os;
-  if (markdown) os << "## `" << e.name << "` (process)\n\n" << e.doc << "\n\n**Parameters**\n\n```\n";
-  else os << e.name << "  (process)\n\n" << e.doc << "\n\nparameters:\n";
+  if (markdown) os << "## `" << e.name << "` (process)\n\n" << e.doc << "\n\n" << example_line("processes", e.name, true)
+                  << "**Parameters**\n\n```\n";
+  else os << e.name << "  (process)\n\n" << e.doc << "\n\n" << example_line("processes", e.name, false) << "parameters:\n";
   os << e.schema->reference();
   if (markdown) os << "```\n\n**Probe quantities**\n\n```\n";
   else os << "\nprobe quantities (of the particle component, particle 0):\n";
