@@ -42,6 +42,7 @@ class InteriorState {
   std::size_t cells() const { return cells_; }
   std::size_t field_count() const { return fields_.size(); }
   const std::string& name(Id id) const { return fields_.at(id).name; }
+  StateExtent extent(Id id) const { return fields_.at(id).extent; }
 
   // Adds `count` particles at the end with each field's initial value.
   void append(std::size_t count);

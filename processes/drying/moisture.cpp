@@ -12,10 +12,6 @@
 namespace xdem::processes::drying {
 namespace {
 
-constexpr double kStateMagic = 4.7301e7;  // tags a drying state vector
-constexpr double kStateVersion = 1.0;
-constexpr std::size_t kStateHeader = 5;
-
 std::string format(double v, int digits = 4) {
   std::ostringstream os;
   os.precision(digits);
@@ -69,9 +65,9 @@ std::vector<particle::ProcessProbe> MoistureProcess::common_probes() {
 
 MoistureProcess::MoistureProcess(const Parameters& p, const particle::ProcessBuildContext& ctx, std::string type)
     : type_(std::move(type)), component_(ctx.component), solid_(ctx.material), heat_(ctx.heat),
-      particles_(ctx.particles), cells_(ctx.cells) {
-  if (!ctx.material || !ctx.heat || !ctx.condensed || !ctx.species)
-    throw std::logic_error(type_ + ": build context lacks material, heat batch or thermo data");
+      cells_(ctx.cells), state_(ctx.state) {
+  if (!ctx.material || !ctx.heat || !ctx.condensed || !ctx.species || !ctx.state)
+    throw std::logic_error(type_ + ": build context lacks material, heat batch, state or thermo data");
   const thermo::CondensedPhase* liquid = ctx.condensed->find("water");
   if (!liquid)
     p.node().fail(type_ + " needs the condensed phase 'water' in " + ctx.condensed->file() + " for liquid water");
@@ -91,11 +87,16 @@ MoistureProcess::MoistureProcess(const Parameters& p, const particle::ProcessBui
   const auto T = heat_->temperature();
   const double rho_s = solid_->density(T.empty() ? 298.15 : T[0]);
   w0_ = basis_ == MoistureBasis::Wet ? rho_s * input_fraction_ / (1.0 - input_fraction_) : rho_s * input_fraction_;
-  w_.assign(particles_ * cells_, w0_);
-  evaporated_.assign(particles_, 0.0);
-  condensed_.assign(particles_, 0.0);
-  step_net_.assign(particles_, 0.0);
-  rate_.assign(particles_, 0.0);
+  using particle::StateExtent;
+  const std::string prefix = type_ + "/";
+  ids_.moisture = state_->add(prefix + "moisture", StateExtent::Cell, 1, w0_);
+  ids_.evaporated = state_->add(prefix + "evaporated", StateExtent::Particle);
+  ids_.condensed = state_->add(prefix + "condensed", StateExtent::Particle);
+  ids_.rate = state_->add(prefix + "rate", StateExtent::Particle);
+  ids_.heat_in = state_->add(prefix + "heat_in", StateExtent::Particle);
+  ids_.vapour_enthalpy = state_->add(prefix + "vapour_enthalpy", StateExtent::Particle);
+  ids_.enthalpy_start = state_->add(prefix + "enthalpy_start", StateExtent::Particle);
+  ids_.seen = state_->add(prefix + "seen", StateExtent::Particle);
 
   // Water that does not fit into the pores is not rejected (a swelling solid, or a material
   // entry whose apparent density is that of another species), but it is worth a warning.
@@ -108,7 +109,27 @@ MoistureProcess::MoistureProcess(const Parameters& p, const particle::ProcessBui
                    format(*solid_->porosity(), 3) + " of '" + solid_->name() + "' (" + format(solid_->density(T[0])) +
                    " kg/m3): the particle is taken not to swell");
   }
-  enthalpy_start_ = particle_enthalpy();
+  // The particles there now start from their state at construction, as a restart rebuilds it.
+  auto start = field(ids_.enthalpy_start), seen = field(ids_.seen);
+  for (std::size_t q = 0; q < seen.size(); ++q) {
+    start[q] = particle_enthalpy(q);
+    seen[q] = 1.0;
+  }
+}
+
+std::size_t MoistureProcess::checked(std::size_t particle) const {
+  if (particle >= heat_->size())
+    throw std::out_of_range(type_ + ": particle " + std::to_string(particle) + " of " + std::to_string(heat_->size()));
+  return particle;
+}
+
+void MoistureProcess::before_heat_step(particle::ProcessContext&, double) {
+  auto start = field(ids_.enthalpy_start), seen = field(ids_.seen);
+  for (std::size_t p = 0; p < seen.size(); ++p)
+    if (seen[p] == 0.0) {
+      start[p] = particle_enthalpy(p);
+      seen[p] = 1.0;
+    }
 }
 
 double MoistureProcess::cell_volume(std::size_t particle, std::size_t cell) const {
@@ -139,18 +160,22 @@ double MoistureProcess::temperature_after(double T, double w_after, double dE) c
 
 void MoistureProcess::adjust_properties(const double* T, std::size_t count, double* rho_cp, double* k) const {
   const double ck = k_per_moisture_;
+  const auto moisture = field(ids_.moisture);
   cp_water_.resize(count);
   water_.liquid().cp_curve().evaluate(T, count, cp_water_.data());
   for (std::size_t j = 0; j < count; ++j) {
-    const double w = w_[j];
+    const double w = moisture[j];
     rho_cp[j] += w * cp_water_[j];
     k[j] += ck * w;
   }
 }
 
 void MoistureProcess::begin_update(const particle::ProcessContext& ctx, double) {
-  for (double q : ctx.heat.surface_heat()) heat_in_ += q;
-  std::fill(step_net_.begin(), step_net_.end(), 0.0);
+  now_ = {field(ids_.moisture), field(ids_.evaporated), field(ids_.condensed), field(ids_.vapour_enthalpy)};
+  const auto q = ctx.heat.surface_heat();
+  auto heat_in = field(ids_.heat_in);
+  for (std::size_t p = 0; p < q.size(); ++p) heat_in[p] += q[p];
+  step_net_.assign(q.size(), 0.0);
 }
 
 void MoistureProcess::record_vapour(particle::ProcessContext& ctx, std::size_t particle, double mass, double T) {
@@ -158,14 +183,16 @@ void MoistureProcess::record_vapour(particle::ProcessContext& ctx, std::size_t p
   const double h = water_.h_vapour(T);
   ctx.released.add_mass("H2O", particle, mass);
   ctx.released.add_heat(particle, mass * h);
-  vapour_enthalpy_ += mass * (h - water_.formation_enthalpy_liquid());
+  now_.vapour_enthalpy[particle] += mass * (h - water_.formation_enthalpy_liquid());
   step_net_[particle] += mass;
-  if (mass > 0) evaporated_[particle] += mass;
-  else condensed_[particle] -= mass;
+  if (mass > 0) now_.evaporated[particle] += mass;
+  else now_.condensed[particle] -= mass;
 }
 
 void MoistureProcess::end_update(particle::ProcessContext& ctx, double dt, bool changed) {
-  for (std::size_t p = 0; p < particles_; ++p) rate_[p] = step_net_[p] / dt;
+  auto rate = field(ids_.rate);
+  for (std::size_t p = 0; p < rate.size(); ++p) rate[p] = step_net_[p] / dt;
+  now_ = {};
   if (changed) ctx.heat.update_outputs();
 }
 
@@ -176,8 +203,9 @@ void MoistureProcess::fail(const particle::ProcessContext& ctx, const std::strin
 }
 
 double MoistureProcess::water_mass(std::size_t particle) const {
+  const auto w = field(ids_.moisture);
   double m = 0.0;
-  for (std::size_t i = 0; i < cells_; ++i) m += w_[particle * cells_ + i] * cell_volume(particle, i);
+  for (std::size_t i = 0; i < cells_; ++i) m += w[particle * cells_ + i] * cell_volume(particle, i);
   return m;
 }
 
@@ -194,80 +222,56 @@ double MoistureProcess::moisture_fraction(std::size_t particle) const {
   return mw + md > 0 ? mw / (mw + md) : 0.0;
 }
 
-double MoistureProcess::particle_enthalpy() const {
+double MoistureProcess::particle_enthalpy(std::size_t p) const {
   const auto T = heat_->temperature();
+  const auto w = field(ids_.moisture);
   double H = 0.0;
-  for (std::size_t p = 0; p < particles_; ++p)
-    for (std::size_t i = 0; i < cells_; ++i) {
-      const std::size_t j = p * cells_ + i;
-      H += cell_volume(p, i) * (solid_->density(T[j]) * solid_->enthalpy(T[j]) + w_[j] * water_.liquid().enthalpy(T[j]));
-    }
+  for (std::size_t i = 0; i < cells_; ++i) {
+    const std::size_t j = p * cells_ + i;
+    H += cell_volume(p, i) * (solid_->density(T[j]) * solid_->enthalpy(T[j]) + w[j] * water_.liquid().enthalpy(T[j]));
+  }
   return H;
 }
 
+// Summed over the particles there now: each particle's books travel with it, so the
+// balance stays closed when particles come and go.
 EnergyBalance MoistureProcess::energy_balance() const {
+  const auto heat_in = field(ids_.heat_in), vapour = field(ids_.vapour_enthalpy), start = field(ids_.enthalpy_start),
+             seen = field(ids_.seen);
   EnergyBalance b;
-  b.heat_in = heat_in_;
-  b.enthalpy_start = enthalpy_start_;
-  b.enthalpy_now = particle_enthalpy();
-  b.vapour_enthalpy = vapour_enthalpy_;
+  for (std::size_t p = 0; p < seen.size(); ++p) {
+    const double now = particle_enthalpy(p);
+    b.heat_in += heat_in[p];
+    b.vapour_enthalpy += vapour[p];
+    b.enthalpy_start += seen[p] != 0.0 ? start[p] : now;  // a newcomer starts with its first step
+    b.enthalpy_now += now;
+  }
   return b;
 }
 
 double MoistureProcess::probe(const std::string& quantity, std::size_t particle) const {
   if (quantity == "moisture") return moisture_fraction(particle);
   if (quantity == "water_mass") return water_mass(particle);
-  if (quantity == "drying_rate") return rate_.at(particle);
-  if (quantity == "evaporated_mass") return evaporated_.at(particle);
-  if (quantity == "condensed_mass") return condensed_.at(particle);
+  if (quantity == "drying_rate") return field(ids_.rate)[checked(particle)];
+  if (quantity == "evaporated_mass") return field(ids_.evaporated)[checked(particle)];
+  if (quantity == "condensed_mass") return field(ids_.condensed)[checked(particle)];
   return Process::probe(quantity, particle);
 }
 
 std::vector<std::pair<std::string, std::vector<double>>> MoistureProcess::particle_fields() const {
-  std::vector<double> m(particles_);
-  for (std::size_t p = 0; p < particles_; ++p) m[p] = moisture_fraction(p);
-  return {{"moisture", std::move(m)}, {"drying_rate", rate_}};
-}
-
-std::vector<double> MoistureProcess::save_state() const {
-  std::vector<double> s{kStateMagic, kStateVersion, static_cast<double>(particles_), static_cast<double>(cells_),
-                        static_cast<double>(type_.size())};
-  s.insert(s.end(), w_.begin(), w_.end());
-  for (const auto* v : {&evaporated_, &condensed_, &step_net_, &rate_}) s.insert(s.end(), v->begin(), v->end());
-  s.push_back(heat_in_);
-  s.push_back(enthalpy_start_);
-  s.push_back(vapour_enthalpy_);
-  return s;
-}
-
-void MoistureProcess::restore_state(const std::vector<double>& s) {
-  const std::size_t expected = kStateHeader + particles_ * cells_ + 4 * particles_ + 3;
-  if (s.size() != expected || s[0] != kStateMagic || s[1] != kStateVersion ||
-      s[2] != static_cast<double>(particles_) || s[3] != static_cast<double>(cells_) ||
-      s[4] != static_cast<double>(type_.size()))
-    throw std::invalid_argument(type_ + ": checkpoint state does not fit " + std::to_string(particles_) +
-                                " particles x " + std::to_string(cells_) + " cells of this process");
-  auto it = s.begin() + static_cast<std::ptrdiff_t>(kStateHeader);
-  auto take = [&it](std::vector<double>& v) {
-    std::copy(it, it + static_cast<std::ptrdiff_t>(v.size()), v.begin());
-    it += static_cast<std::ptrdiff_t>(v.size());
-  };
-  take(w_);
-  take(evaporated_);
-  take(condensed_);
-  take(step_net_);
-  take(rate_);
-  heat_in_ = *it++;
-  enthalpy_start_ = *it++;
-  vapour_enthalpy_ = *it++;
+  const auto rate = field(ids_.rate);
+  std::vector<double> m(rate.size());
+  for (std::size_t p = 0; p < m.size(); ++p) m[p] = moisture_fraction(p);
+  return {{"moisture", std::move(m)}, {"drying_rate", std::vector<double>(rate.begin(), rate.end())}};
 }
 
 std::vector<std::string> MoistureProcess::summary() const {
   double water = 0, evaporated = 0, condensed = 0, water0 = 0;
-  for (std::size_t p = 0; p < particles_; ++p) {
+  const auto evaporated_of = field(ids_.evaporated), condensed_of = field(ids_.condensed);
+  for (std::size_t p = 0; p < heat_->size(); ++p) {
     water += water_mass(p);
-    evaporated += evaporated_[p];
-    condensed += condensed_[p];
+    evaporated += evaporated_of[p];
+    condensed += condensed_of[p];
     for (std::size_t i = 0; i < cells_; ++i) water0 += w0_ * cell_volume(p, i);
   }
   const EnergyBalance b = energy_balance();
@@ -275,7 +279,7 @@ std::vector<std::string> MoistureProcess::summary() const {
   std::ostringstream os;
   os.precision(6);
   os << type_ << ": water " << water0 << " kg at the start, " << water << " kg now (moisture "
-     << 100 * moisture_fraction(0) << " % " << (basis_ == MoistureBasis::Wet ? "wet" : "dry")
+     << (heat_->size() > 0 ? 100 * moisture_fraction(0) : 0.0) << " % " << (basis_ == MoistureBasis::Wet ? "wet" : "dry")
      << " basis, particle 0); evaporated " << evaporated << " kg, condensed " << condensed << " kg";
   std::ostringstream eb;
   eb.precision(6);

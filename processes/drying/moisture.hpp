@@ -75,7 +75,12 @@ struct EnergyBalance {
   double residual() const { return heat_in - (enthalpy_now - enthalpy_start) - vapour_enthalpy; }
 };
 
-// Base of the drying laws: owns w per cell and the per-particle accumulators.
+// Base of the drying laws: declares w per cell and the per-particle accumulators in the
+// host's state (particle/interior_state.hpp, fields "<type>/moisture", ".../evaporated",
+// ...), so that they follow the particles through append and select and are checkpointed
+// by the host. A particle appended later starts with the input moisture w0 (the field's
+// initial value) and empty books; its starting enthalpy is taken at the first step it
+// takes (before_heat_step()), after the host has set its temperature.
 class MoistureProcess : public particle::Process {
  public:
   // Declares moisture, basis, moisture_conductivity in `s`.
@@ -86,12 +91,13 @@ class MoistureProcess : public particle::Process {
   std::vector<particle::ProcessProbe> probes() const override { return common_probes(); }
   double probe(const std::string& quantity, std::size_t particle) const override;
   std::vector<std::pair<std::string, std::vector<double>>> particle_fields() const override;
-  std::vector<double> save_state() const override;
-  void restore_state(const std::vector<double>& state) override;
   std::vector<std::string> summary() const override;
+  // Takes the starting enthalpy of particles that arrived since the last step.
+  void before_heat_step(particle::ProcessContext& ctx, double dt) override;
+  bool follows_particles() const override { return true; }
 
   // kg/m3 per cell, laid out like the heat batch (p * cells + i).
-  std::span<const double> moisture() const { return w_; }
+  std::span<const double> moisture() const { return state_->values(ids_.moisture); }
   double water_mass(std::size_t particle) const;
   double dry_mass(std::size_t particle) const;
   double moisture_fraction(std::size_t particle) const;  // on the input basis
@@ -102,7 +108,8 @@ class MoistureProcess : public particle::Process {
  protected:
   MoistureProcess(const Parameters& p, const particle::ProcessBuildContext& ctx, std::string type);
 
-  // Call at the start of after_heat_step: accumulates the surface heat of the step.
+  // Call at the start of after_heat_step: takes the views of this hook (now_) and
+  // accumulates the surface heat of the step.
   void begin_update(const particle::ProcessContext& ctx, double dt);
   // Call at the end: rates of the step, outputs of the batch when temperatures changed.
   void end_update(particle::ProcessContext& ctx, double dt, bool changed);
@@ -125,17 +132,28 @@ class MoistureProcess : public particle::Process {
   WaterData water_;
   MoistureBasis basis_ = MoistureBasis::Wet;
   double input_fraction_ = 0.0, w0_ = 0.0, k_per_moisture_ = 0.0;
-  std::size_t particles_ = 0, cells_ = 0;
+  std::size_t cells_ = 0;
 
-  std::vector<double> w_;                     // per cell
-  mutable std::vector<double> cp_water_;      // adjust_properties() scratch (called by one thread)
-  std::vector<double> evaporated_, condensed_;  // per particle, kg since the start
-  std::vector<double> step_net_;               // per particle, kg of vapour released in this step
-  std::vector<double> rate_;                   // per particle, kg/s over the last step
-  double heat_in_ = 0.0, enthalpy_start_ = 0.0, vapour_enthalpy_ = 0.0;
+  // The fields in the host's state: w per cell [kg/m3]; per particle kg evaporated and
+  // condensed since the start, kg/s over the last step, and the energy books (J: heat in
+  // through the surface, enthalpy of the net vapour released, enthalpy at the start, and
+  // whether that start has been taken, 0 or 1).
+  particle::InteriorState* state_ = nullptr;
+  struct Fields {
+    particle::InteriorState::Id moisture, evaporated, condensed, rate, heat_in, vapour_enthalpy, enthalpy_start, seen;
+  } ids_{};
+  // Views of the fields for the hook running now, taken by begin_update(): the arrays move
+  // when particles come and go, so they are never used across hooks.
+  struct Views {
+    std::span<double> w, evaporated, condensed, vapour_enthalpy;
+  } now_;
+  mutable std::vector<double> cp_water_;  // adjust_properties() scratch (called by one thread)
+  std::vector<double> step_net_;          // per particle, kg of vapour released in this step (scratch)
 
  private:
-  double particle_enthalpy() const;
+  double particle_enthalpy(std::size_t particle) const;
+  std::span<double> field(particle::InteriorState::Id id) const { return state_->values(id); }
+  std::size_t checked(std::size_t particle) const;
 };
 
 // Located rejection of unphysical moisture input; the fraction (0.6 for 60 %) and basis.

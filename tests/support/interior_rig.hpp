@@ -7,6 +7,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "core/config.hpp"
 #include "particle/interior_batch.hpp"
@@ -66,6 +67,17 @@ struct InteriorRig {
   void build(const std::string& yaml, double radius, double T0) {
     heat.set_radius(radius);
     heat.set_temperature(T0);
+    const Config node = Config::parse_string(yaml, "process.yaml");
+    process = &interior.add_process(node, {"wood", &species_database(), &condensed});
+    heat.update_outputs();
+  }
+
+  // The same with particle p of radius radii[p] at temperatures[p] (one entry a particle).
+  void build(const std::string& yaml, const std::vector<double>& radii, const std::vector<double>& temperatures) {
+    for (std::size_t p = 0; p < heat.size(); ++p) {
+      heat.radius()[p] = radii.at(p);
+      for (std::size_t i = 0; i < heat.cells(); ++i) heat.temperature()[heat.index(p, i)] = temperatures.at(p);
+    }
     const Config node = Config::parse_string(yaml, "process.yaml");
     process = &interior.add_process(node, {"wood", &species_database(), &condensed});
     heat.update_outputs();

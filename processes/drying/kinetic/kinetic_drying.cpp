@@ -24,10 +24,10 @@ class KineticDrying final : public MoistureProcess {
     begin_update(ctx, dt);
     auto T = ctx.heat.temperature();
     bool changed = false;
-    for (std::size_t p = 0; p < particles_; ++p)
+    for (std::size_t p = 0; p < ctx.heat.size(); ++p)
       for (std::size_t i = 0; i < cells_; ++i) {
         const std::size_t j = p * cells_ + i;
-        const double w = w_[j];
+        const double w = now_.w[j];
         if (w <= 0.0) continue;
         const double Tj = T[j];
         const double L = water_.latent_heat(Tj);
@@ -35,7 +35,7 @@ class KineticDrying final : public MoistureProcess {
         const double x = evaporated_fraction(Tj, cooling, dt);
         if (!(x > 0.0)) continue;
         const double w_after = w * (1.0 - x);
-        w_[j] = w_after;
+        now_.w[j] = w_after;
         T[j] = temperature_after(Tj, w_after, -x * w * L);
         record_vapour(ctx, p, x * w * cell_volume(p, i), Tj);
         changed = true;

@@ -9,7 +9,8 @@
 // the rest heats the dry cell); this is the seed's source Q' of eq:energyyy as an exact
 // enthalpy update, so a wet region plateaus at T_sat while a front recedes from the
 // surface. The vapour leaves as species "H2O" with its enthalpy h_v(T_sat) (ReleasedSources).
-// Condensation: in surroundings that contain water vapour (partial pressure p_v = x_H2O p,
+// Condensation: in surroundings that contain water vapour (partial pressure p_v = x_H2O p
+// with x_H2O each particle's own, from the composition of its surroundings,
 // dew point T_dew = T_sat(p_v); pure steam: T_dew = T_sat(p)), a surface cell below T_dew
 // condenses vapour. The latent heat reaches the cell centre through the condensate film and
 // the outer half cell in series, q = U (T_dew - T_N), 1/U = 1/h_c + dr_half/k; h_c is the

@@ -11,6 +11,7 @@
 
 #include "core/error.hpp"
 #include "drying_rig.hpp"
+#include "support/follow_particles.hpp"
 #include "thermo/constants.hpp"
 #include "thermo/water_saturation.hpp"
 
@@ -239,14 +240,12 @@ TEST_CASE("drying: a restored state continues bit-for-bit", "[drying][restart]")
     };
     auto full = make();
     for (int n = 0; n < 300; ++n) full->step(0.3);
-    const auto process_state = full->process->save_state();
-    const auto heat_state = full->heat.save_state();
+    const auto saved = full->interior.save();
     const double t = full->time;
     for (int n = 0; n < 300; ++n) full->step(0.3);
 
     auto resumed = make();
-    resumed->process->restore_state(process_state);
-    resumed->heat.restore_state(heat_state);
+    resumed->interior.restore(saved);
     resumed->time = t;
     for (int n = 0; n < 300; ++n) resumed->step(0.3);
     INFO(yaml);
@@ -256,10 +255,38 @@ TEST_CASE("drying: a restored state continues bit-for-bit", "[drying][restart]")
     CHECK(std::equal(Ta.begin(), Ta.end(), Tb.begin()));
     for (const auto& q : full->process->probes())
       for (std::size_t p = 0; p < 3; ++p) CHECK(full->probe(q.name, p) == resumed->probe(q.name, p));
-    CHECK(full->process->save_state() == resumed->process->save_state());
+    CHECK(full->interior.save() == resumed->interior.save());
     // A state of another shape of batch is refused.
     auto other = std::make_unique<Rig>(constant_wood(), constant_water_database(), Shape::Sphere, 9, 3);
     other->build(yaml, 4e-3, 293.15);
-    CHECK_THROWS_AS(other->process->restore_state(process_state), std::invalid_argument);
+    CHECK_THROWS_AS(other->interior.restore(saved), std::invalid_argument);
+  }
+}
+
+TEST_CASE("drying: particles re-sorted, removed and added mid-run continue bit for bit", "[drying][host]") {
+  // Different sizes and temperatures, so that the particles dry at different paces; steam
+  // at 2.4 bar condenses on the cold ones first, humid air on none of them but the coldest.
+  struct Case {
+    const char* yaml;
+    const char* fluid;
+    double p;
+    std::map<std::string, double> composition;
+  };
+  const std::vector<Case> cases{{"{type: drying/thermal, moisture: 45 %}", "steam", 2.4e5, {}},
+                                {"{type: drying/thermal, moisture: 30 %}", "humid_air", 101325.0,
+                                 {{"N2", 0.5}, {"O2", 0.1}, {"H2O", 0.4}}},
+                                {"{type: drying/kinetic, moisture: 45 %}", "nitrogen", 101325.0, {}}};
+  for (const auto& c : cases) {
+    INFO(c.yaml << " in " << c.fluid);
+    xdem::test::check_follows_particles(
+        [&](const std::vector<double>& radii, const std::vector<double>& temperatures) {
+          register_processes();
+          auto rig = std::make_unique<xdem::test::InteriorRig>(constant_wood(), constant_water_database(), Shape::Sphere,
+                                                               8, radii.size());
+          rig->surroundings(c.fluid, 480.0, c.p, 90.0, 0.9, c.composition);
+          rig->build(c.yaml, radii, temperatures);
+          return rig;
+        },
+        {3e-3, 2e-3, 4e-3, 2.5e-3}, {293.15, 330.0, 300.0, 360.0}, 150, 0.3);
   }
 }
