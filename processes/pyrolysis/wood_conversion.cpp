@@ -12,9 +12,6 @@
 namespace xdem::processes::pyrolysis {
 namespace {
 
-constexpr double kStateMagic = 7.7213e7;  // tags a pyrolysis state vector
-constexpr double kStateVersion = 1.0;
-constexpr std::size_t kStateHeader = 5;
 constexpr double kCellWallDensity = 1500.0;  // kg/m3, wood substance (Ragland et al. 1991)
 
 std::string format(double v, int digits = 6) {
@@ -60,9 +57,10 @@ WoodConversion::WoodConversion(const Parameters& p, const particle::ProcessBuild
       solid_(ctx.material),
       heat_(ctx.heat),
       channels_(std::move(channels)),
-      particles_(ctx.particles),
-      cells_(ctx.cells) {
-  if (!ctx.material || !ctx.heat) throw std::logic_error(type_ + ": build context lacks material or heat batch");
+      cells_(ctx.cells),
+      state_(ctx.state) {
+  if (!ctx.material || !ctx.heat || !ctx.state)
+    throw std::logic_error(type_ + ": build context lacks material, heat batch or state");
   if (channels_.empty()) throw std::logic_error(type_ + ": no reaction channel");
   for (const auto& c : channels_) {
     double sum = c.char_fraction;
@@ -104,12 +102,21 @@ WoodConversion::WoodConversion(const Parameters& p, const particle::ProcessBuild
   }
   if (!ctx.condensed) throw std::logic_error(type_ + ": build context lacks the condensed-phase database");
   char_phase_ = &ctx.condensed->get(p.string("char_material"), p.location("char_material"));
-  wood_.assign(particles_ * cells_, rho_w0_);
-  char_.assign(particles_ * cells_, 0.0);
-  released_.assign(particles_ * products_.size(), 0.0);
-  rate_.assign(particles_, 0.0);
-  heat_drawn_.assign(particles_, 0.0);
+  using particle::StateExtent;
+  const std::string prefix = type_ + "/";
+  ids_.wood = state_->add(prefix + "wood", StateExtent::Cell, 1, rho_w0_);
+  ids_.char_density = state_->add(prefix + "char", StateExtent::Cell);
+  // a channel to char alone releases nothing: the field still needs a value per particle
+  ids_.released = state_->add(prefix + "released", StateExtent::Particle, std::max<std::size_t>(products_.size(), 1));
+  ids_.rate = state_->add(prefix + "rate", StateExtent::Particle);
+  ids_.heat_drawn = state_->add(prefix + "heat_drawn", StateExtent::Particle);
   scratch_k_.assign(channels_.size(), 0.0);
+}
+
+std::size_t WoodConversion::checked(std::size_t particle) const {
+  if (particle >= heat_->size())
+    throw std::out_of_range(type_ + ": particle " + std::to_string(particle) + " of " + std::to_string(heat_->size()));
+  return particle;
 }
 
 double WoodConversion::cell_volume(std::size_t particle, std::size_t cell) const {
@@ -126,8 +133,9 @@ void WoodConversion::adjust_properties(const double* T, std::size_t count, doubl
   // The host filled in the particle material (the wood) at its own density; replace that
   // share by the wood and char the cell holds now. Additive, so the order of the processes
   // does not matter (drying adds its water the same way).
+  const auto wood = field(ids_.wood), char_density = field(ids_.char_density);
   for (std::size_t j = 0; j < count; ++j) {
-    const double Tj = T[j], w = wood_[j], c = char_[j];
+    const double Tj = T[j], w = wood[j], c = char_density[j];
     rho_cp[j] += (w - solid_->density(Tj)) * solid_->cp(Tj) + c * char_phase_->cp(Tj);
     const double eta = 1.0 - w / rho_w0_;  // conversion of the cell
     if (eta != 0.0) k[j] += eta * (char_phase_->conductivity(Tj) - solid_->conductivity(Tj));
@@ -136,15 +144,17 @@ void WoodConversion::adjust_properties(const double* T, std::size_t count, doubl
 
 void WoodConversion::after_heat_step(particle::ProcessContext& ctx, double dt) {
   auto T = ctx.heat.temperature();
-  const std::size_t np = products_.size(), nc = channels_.size();
+  const auto wood = field(ids_.wood), char_density = field(ids_.char_density), released = field(ids_.released),
+             rate = field(ids_.rate), heat_drawn = field(ids_.heat_drawn);
+  const std::size_t np = products_.size(), nc = channels_.size(), stride = std::max<std::size_t>(np, 1);
   std::vector<double> step_products(np, 0.0);
   bool changed = false;
-  for (std::size_t p = 0; p < particles_; ++p) {
+  for (std::size_t p = 0; p < ctx.heat.size(); ++p) {
     double step_volatiles = 0.0;
     std::fill(step_products.begin(), step_products.end(), 0.0);
     for (std::size_t i = 0; i < cells_; ++i) {
       const std::size_t j = p * cells_ + i;
-      const double w = wood_[j];
+      const double w = wood[j];
       if (w <= 0.0) continue;
       const double Tj = T[j];
       if (!std::isfinite(Tj) || Tj <= 0.0)
@@ -164,8 +174,8 @@ void WoodConversion::after_heat_step(particle::ProcessContext& ctx, double dt) {
         to_char += share * channels_[c].char_fraction;
         for (std::size_t q = 0; q < np; ++q) step_products[q] += share * channel_product_[c][q] * V;
       }
-      wood_[j] = w - decomposed;
-      char_[j] += to_char;
+      wood[j] = w - decomposed;
+      char_density[j] += to_char;
       step_volatiles += (decomposed - to_char) * V;
       if (reaction_heat_ != 0.0) {
         // rho cp of the cell before the reaction (all processes' shares, as the heat step
@@ -174,29 +184,31 @@ void WoodConversion::after_heat_step(particle::ProcessContext& ctx, double dt) {
         // (module header), and the cell keeps the rest
         const double dE = -reaction_heat_ * decomposed;  // J/m3 gained by the cell
         T[j] = std::max(Tj + dE / ctx.heat.rho_cp()[j], 1.0);
-        heat_drawn_[p] -= dE * V;
+        heat_drawn[p] -= dE * V;
         changed = true;
       }
     }
     for (std::size_t q = 0; q < np; ++q) {
       if (step_products[q] == 0.0) continue;
       ctx.released.add_mass(products_[q], p, step_products[q]);
-      released_[p * np + q] += step_products[q];
+      released[p * stride + q] += step_products[q];
     }
-    rate_[p] = step_volatiles / dt;
+    rate[p] = step_volatiles / dt;
   }
   if (changed) ctx.heat.update_outputs();
 }
 
 double WoodConversion::wood_mass(std::size_t particle) const {
+  const auto wood = field(ids_.wood);
   double m = 0.0;
-  for (std::size_t i = 0; i < cells_; ++i) m += wood_[particle * cells_ + i] * cell_volume(particle, i);
+  for (std::size_t i = 0; i < cells_; ++i) m += wood[particle * cells_ + i] * cell_volume(particle, i);
   return m;
 }
 
 double WoodConversion::char_mass(std::size_t particle) const {
+  const auto char_density = field(ids_.char_density);
   double m = 0.0;
-  for (std::size_t i = 0; i < cells_; ++i) m += char_[particle * cells_ + i] * cell_volume(particle, i);
+  for (std::size_t i = 0; i < cells_; ++i) m += char_density[particle * cells_ + i] * cell_volume(particle, i);
   return m;
 }
 
@@ -209,12 +221,13 @@ double WoodConversion::initial_wood_mass(std::size_t particle) const {
 double WoodConversion::released_mass(std::size_t particle, const std::string& product) const {
   const auto it = std::find(products_.begin(), products_.end(), product);
   if (it == products_.end()) return 0.0;
-  return released_.at(particle * products_.size() + static_cast<std::size_t>(it - products_.begin()));
+  return field(ids_.released)[checked(particle) * products_.size() + static_cast<std::size_t>(it - products_.begin())];
 }
 
 double WoodConversion::released_mass(std::size_t particle) const {
+  const auto released = field(ids_.released);
   double m = 0.0;
-  for (std::size_t q = 0; q < products_.size(); ++q) m += released_.at(particle * products_.size() + q);
+  for (std::size_t q = 0; q < products_.size(); ++q) m += released[checked(particle) * products_.size() + q];
   return m;
 }
 
@@ -225,46 +238,28 @@ double WoodConversion::probe(const std::string& quantity, std::size_t particle) 
     const double m0 = initial_wood_mass(particle);
     return m0 > 0 ? 1.0 - wood_mass(particle) / m0 : 0.0;
   }
-  if (quantity == "mass_loss_rate") return rate_.at(particle);
+  if (quantity == "mass_loss_rate") return field(ids_.rate)[checked(particle)];
   for (const auto& name : products_)
     if (quantity == name + "_mass") return released_mass(particle, name);
   return Process::probe(quantity, particle);
 }
 
 std::vector<std::pair<std::string, std::vector<double>>> WoodConversion::particle_fields() const {
-  std::vector<double> conv(particles_);
-  for (std::size_t p = 0; p < particles_; ++p) conv[p] = probe("conversion", p);
-  return {{"pyrolysis_conversion", std::move(conv)}, {"pyrolysis_rate", rate_}};
-}
-
-std::vector<double> WoodConversion::save_state() const {
-  std::vector<double> s{kStateMagic, kStateVersion, static_cast<double>(particles_), static_cast<double>(cells_),
-                        static_cast<double>(products_.size())};
-  for (const auto* v : {&wood_, &char_, &released_, &rate_, &heat_drawn_}) s.insert(s.end(), v->begin(), v->end());
-  return s;
-}
-
-void WoodConversion::restore_state(const std::vector<double>& s) {
-  const std::size_t expected = kStateHeader + 2 * particles_ * cells_ + particles_ * products_.size() + 2 * particles_;
-  if (s.size() != expected || s[0] != kStateMagic || s[1] != kStateVersion || s[2] != static_cast<double>(particles_) ||
-      s[3] != static_cast<double>(cells_) || s[4] != static_cast<double>(products_.size()))
-    throw std::invalid_argument(type_ + ": checkpoint state does not fit " + std::to_string(particles_) +
-                                " particles x " + std::to_string(cells_) + " cells of this process");
-  auto it = s.begin() + static_cast<std::ptrdiff_t>(kStateHeader);
-  for (auto* v : {&wood_, &char_, &released_, &rate_, &heat_drawn_}) {
-    std::copy(it, it + static_cast<std::ptrdiff_t>(v->size()), v->begin());
-    it += static_cast<std::ptrdiff_t>(v->size());
-  }
+  const auto rate = field(ids_.rate);
+  std::vector<double> conv(rate.size());
+  for (std::size_t p = 0; p < conv.size(); ++p) conv[p] = probe("conversion", p);
+  return {{"pyrolysis_conversion", std::move(conv)}, {"pyrolysis_rate", std::vector<double>(rate.begin(), rate.end())}};
 }
 
 std::vector<std::string> WoodConversion::summary() const {
   double m0 = 0, wood = 0, ch = 0, vol = 0, q = 0;
-  for (std::size_t p = 0; p < particles_; ++p) {
+  const auto heat_drawn = field(ids_.heat_drawn);
+  for (std::size_t p = 0; p < heat_drawn.size(); ++p) {
     m0 += initial_wood_mass(p);
     wood += wood_mass(p);
     ch += char_mass(p);
     vol += released_mass(p);
-    q += heat_drawn_[p];
+    q += heat_drawn[p];
   }
   std::ostringstream os;
   os.precision(6);

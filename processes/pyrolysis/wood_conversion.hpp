@@ -32,7 +32,10 @@
 // own (a char/... process on the same particle starts from its own char density), moisture
 // is a separate process (drying/...). Probes per particle: wood_mass, char_mass, conversion (1 - wood / initial
 // wood), mass_loss_rate (kg/s of volatiles over the last step) and <product>_mass (released
-// since the start).
+// since the start). The per-cell densities and per-particle books live in the host's state
+// (particle/interior_state.hpp, fields "<type>/wood", ".../char", ...): they follow the
+// particles through append and select and are checkpointed by the host; a particle
+// appended later starts as unconverted wood of the initial wood density, without char.
 #pragma once
 
 #include <span>
@@ -65,12 +68,11 @@ class WoodConversion : public particle::Process {
   std::vector<particle::ProcessProbe> probes() const override { return probes_for(products_); }
   double probe(const std::string& quantity, std::size_t particle) const override;
   std::vector<std::pair<std::string, std::vector<double>>> particle_fields() const override;
-  std::vector<double> save_state() const override;
-  void restore_state(const std::vector<double>& state) override;
   std::vector<std::string> summary() const override;
+  bool follows_particles() const override { return true; }
 
-  std::span<const double> wood() const { return wood_; }  // kg/m3 per cell (p * cells + i)
-  std::span<const double> char_density() const { return char_; }
+  std::span<const double> wood() const { return state_->values(ids_.wood); }  // kg/m3 per cell (p * cells + i)
+  std::span<const double> char_density() const { return state_->values(ids_.char_density); }
   const std::vector<Channel>& channels() const { return channels_; }
   double initial_wood_density() const { return rho_w0_; }
   double wood_mass(std::size_t particle) const;
@@ -87,6 +89,8 @@ class WoodConversion : public particle::Process {
 
  private:
   double cell_volume(std::size_t particle, std::size_t cell) const;
+  std::span<double> field(particle::InteriorState::Id id) const { return state_->values(id); }
+  std::size_t checked(std::size_t particle) const;
 
   std::string type_, component_;
   const thermo::CondensedPhase* solid_ = nullptr;       // the particle material: the wood
@@ -96,13 +100,16 @@ class WoodConversion : public particle::Process {
   std::vector<std::string> products_;                 // distinct volatile products
   std::vector<std::vector<double>> channel_product_;  // [channel][product] mass fraction
   double rho_w0_ = 0.0, reaction_heat_ = 0.0;
-  std::size_t particles_ = 0, cells_ = 0;
+  std::size_t cells_ = 0;
 
-  std::vector<double> wood_, char_;  // per cell, kg/m3
-  std::vector<double> released_;     // per particle x product, kg since the start
-  std::vector<double> rate_;         // per particle, kg/s of volatiles over the last step
-  std::vector<double> heat_drawn_;   // per particle, J of reaction heat drawn since the start
-  std::vector<double> scratch_k_;
+  // The fields in the host's state: wood and char per cell [kg/m3]; per particle the kg of
+  // each product released since the start, kg/s of volatiles over the last step, and J of
+  // reaction heat drawn since the start.
+  particle::InteriorState* state_ = nullptr;
+  struct Fields {
+    particle::InteriorState::Id wood, char_density, released, rate, heat_drawn;
+  } ids_{};
+  std::vector<double> scratch_k_;  // per channel
 };
 
 // Located check of an Arrhenius pair and a yield fraction.

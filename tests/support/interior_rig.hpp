@@ -40,6 +40,7 @@ struct InteriorRig {
               std::size_t particles = 1)
       : condensed(std::move(db)), material(std::move(solid)), interior(shape, cells, particles, material),
         heat(interior.heat()), env(interior.environment()) {}
+  virtual ~InteriorRig() = default;  // the process tests' rigs derive from it and are held as InteriorRig
 
   // Surroundings of every particle: a named fluid (or a mixture) at T, p with alpha.
   void surroundings(const std::string& name, double T, double p, double alpha, double emissivity = 0.0,

@@ -12,6 +12,7 @@
 #include "processes/pyrolysis/single_rate/single_rate.hpp"
 #include "processes/pyrolysis/wood_conversion.hpp"
 #include "pyrolysis_rig.hpp"
+#include "support/follow_particles.hpp"
 #include "thermo/constants.hpp"
 
 using namespace pyrolysis_test;
@@ -208,16 +209,42 @@ TEST_CASE("pyrolysis: checkpoints continue bit-for-bit", "[pyrolysis]") {
   Isothermal a("{type: pyrolysis/competing_rates}", 650.0);
   Isothermal b("{type: pyrolysis/competing_rates}", 650.0);
   for (int n = 0; n < 10; ++n) a.step(0.3);
-  const auto state = a.process->save_state();
-  b.process->restore_state(state);
+  const auto state = a.interior.save();
+  b.interior.restore(state);
   b.time = a.time;
   for (int n = 0; n < 10; ++n) {
     a.step(0.3);
     b.step(0.3);
   }
-  CHECK(a.process->save_state() == b.process->save_state());
+  CHECK(a.interior.save() == b.interior.save());
   Isothermal c("{type: pyrolysis/competing_rates}", 650.0, Shape::Sphere, 3);
-  CHECK_THROWS_AS(c.process->restore_state(state), std::invalid_argument);
+  CHECK_THROWS_AS(c.interior.restore(state), std::invalid_argument);
+}
+
+TEST_CASE("pyrolysis: particles re-sorted, removed and added mid-run continue bit for bit", "[pyrolysis][host]") {
+  // Particles of different sizes and temperatures heated in nitrogen at 750 K: each
+  // converts at its own pace, with an endothermic reaction heat drawn from its cells. The
+  // char has constant properties: with temperature-dependent ones the heat step's Picard
+  // iteration, converged over the whole batch, would take as many iterations as the
+  // slowest particle of the batch needs, so a particle alone would differ in the last bits.
+  auto database = [] {
+    auto db = xdem::thermo::CondensedPhaseDatabase::load_default();
+    db.add(xdem::thermo::CondensedPhase::constant("char_constant", 200.0, 1000.0, 0.1));
+    return db;
+  };
+  for (const char* yaml : {"{type: pyrolysis/single_rate, char_yield: 20 %, reaction_heat: 150 kJ/kg, char_material: char_constant}",
+                           "{type: pyrolysis/competing_rates, reaction_heat: 100 kJ/kg, char_material: char_constant}"}) {
+    INFO(yaml);
+    xdem::test::check_follows_particles(
+        [&](const std::vector<double>& radii, const std::vector<double>& temperatures) {
+          register_processes();
+          auto rig = std::make_unique<xdem::test::InteriorRig>(constant_wood(), database(), Shape::Sphere, 6, radii.size());
+          rig->surroundings("N2", 750.0, 1e5, 40.0);
+          rig->build(yaml, radii, temperatures);
+          return rig;
+        },
+        {3e-3, 2e-3, 4e-3, 2.5e-3}, {600.0, 650.0, 620.0, 700.0}, 40, 0.5);
+  }
 }
 
 TEST_CASE("pyrolysis: bad parameters are rejected with a located message", "[pyrolysis][input]") {
