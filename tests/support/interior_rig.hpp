@@ -7,6 +7,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "core/config.hpp"
 #include "particle/interior_batch.hpp"
@@ -39,6 +40,7 @@ struct InteriorRig {
               std::size_t particles = 1)
       : condensed(std::move(db)), material(std::move(solid)), interior(shape, cells, particles, material),
         heat(interior.heat()), env(interior.environment()) {}
+  virtual ~InteriorRig() = default;  // the process tests' rigs derive from it and are held as InteriorRig
 
   // Surroundings of every particle: a named fluid (or a mixture) at T, p with alpha.
   void surroundings(const std::string& name, double T, double p, double alpha, double emissivity = 0.0,
@@ -66,6 +68,17 @@ struct InteriorRig {
   void build(const std::string& yaml, double radius, double T0) {
     heat.set_radius(radius);
     heat.set_temperature(T0);
+    const Config node = Config::parse_string(yaml, "process.yaml");
+    process = &interior.add_process(node, {"wood", &species_database(), &condensed});
+    heat.update_outputs();
+  }
+
+  // The same with particle p of radius radii[p] at temperatures[p] (one entry a particle).
+  void build(const std::string& yaml, const std::vector<double>& radii, const std::vector<double>& temperatures) {
+    for (std::size_t p = 0; p < heat.size(); ++p) {
+      heat.radius()[p] = radii.at(p);
+      for (std::size_t i = 0; i < heat.cells(); ++i) heat.temperature()[heat.index(p, i)] = temperatures.at(p);
+    }
     const Config node = Config::parse_string(yaml, "process.yaml");
     process = &interior.add_process(node, {"wood", &species_database(), &condensed});
     heat.update_outputs();
