@@ -20,6 +20,7 @@
 #include "flowsheet/flowsheet.hpp"
 #include "flowsheet/simulation.hpp"
 #include "io/checkpoint.hpp"
+#include "support/checkpoint_state.hpp"
 
 using namespace xdem;
 using namespace xdem::flowsheet;
@@ -67,13 +68,14 @@ struct Run {
   ~Run() { fs::remove_all(out); }
 };
 
-std::unique_ptr<Run> run(const std::string& name, const std::string& yaml) {
+// Runs a flowsheet given as text (from a checkpoint when `restart` is given).
+std::unique_ptr<Run> run(const std::string& name, const std::string& yaml, const std::string& restart = "") {
   register_all_once();
   const fs::path file = fs::temp_directory_path() / ("xdem_ports_" + std::to_string(::getpid()) + "_" + name + ".yaml");
   std::ofstream(file) << yaml;
   auto r = std::unique_ptr<Run>(new Run{Flowsheet::load(file.string()), fs::temp_directory_path() / ("xdem_ports_" + name + "_" + std::to_string(::getpid()))});
   fs::remove(file);
-  Simulation sim(r->flowsheet, RunOptions{r->out.string(), "", 1, false});
+  Simulation sim(r->flowsheet, RunOptions{r->out.string(), restart, 1, false});
   sim.run();
   return r;
 }
@@ -139,11 +141,7 @@ connections:
   CHECK(static_cast<const Levitator&>(r->flowsheet.component("lift")).received_ == 11);  // t = 0, 0.01, ..., 0.1 s
 }
 
-TEST_CASE("bed interiors follow particles in and out; the heat stays accounted for", "[coupling][bed]") {
-  // Particles flow into a hot stream, fall through an open domain and leave it: every
-  // arriving particle gets an interior, every leaving one takes it along, and what the
-  // fluid gave them is what the stream tallied.
-  auto r = run("inflow", R"(flowsheet: inflow
+const char* kInflow = R"(flowsheet: inflow
 time: {end: 0.3 s, coupling: 0.01 s}
 components:
   gas: {type: fluid/uniform_stream, fluid: nitrogen, temperature: 800 K, velocity: [0, 0, 1 m/s]}
@@ -161,7 +159,13 @@ components:
 connections:
   - {from: gas.fluid, to: bed.surroundings}
   - {from: bed.sources, to: gas.sources}
-)");
+)";
+
+TEST_CASE("bed interiors follow particles in and out; the heat stays accounted for", "[coupling][bed]") {
+  // Particles flow into a hot stream, fall through an open domain and leave it: every
+  // arriving particle gets an interior, every leaving one takes it along, and what the
+  // fluid gave them is what the stream tallied.
+  auto r = run("inflow", kInflow);
   const auto& bed = r->flowsheet.component("bed");
   INFO("inserted " << bed.probe("inserted") << ", lost " << bed.probe("lost") << ", in the bed " << bed.probe("count"));
   CHECK(bed.probe("inserted") > 50);
@@ -171,4 +175,18 @@ connections:
   const double received = r->flowsheet.component("gas").probe("heat_received");
   CHECK(received < 0.0);
   CHECK(std::abs(received + bed.probe("heat_from_fluid")) <= 1e-12 * std::abs(received));
+}
+
+TEST_CASE("bed interiors with inflow and outflow restart bit for bit", "[coupling][bed]") {
+  const std::string yaml = std::string(kInflow) + "outputs:\n  - {type: checkpoint, every: 0.15 s}\n";
+  auto full = run("inflow_full", yaml);
+  // the restarted run continues from the mid-run checkpoint of the full one (copied away)
+  const fs::path saved = fs::temp_directory_path() / ("xdem_ports_mid_" + std::to_string(::getpid()) + ".h5");
+  fs::copy_file(full->out / "checkpoint_0.15s.h5", saved, fs::copy_options::overwrite_existing);
+  auto again = run("inflow_restarted", yaml, saved.string());
+  fs::remove(saved);
+  const auto a = testing::checkpoint_state(full->out / "checkpoint_0.3s.h5");
+  const auto b = testing::checkpoint_state(again->out / "checkpoint_0.3s.h5");
+  REQUIRE(a.count("components/bed/interior/heat") == 1);
+  testing::check_identical(a, b);
 }
