@@ -50,7 +50,8 @@ inline void check_identical(const CheckpointState& a, const CheckpointState& b) 
     INFO(path);
     REQUIRE(b.count(path) == 1);
     REQUIRE(values.size() == b.at(path).size());
-    CHECK(std::memcmp(values.data(), b.at(path).data(), values.size() * sizeof(double)) == 0);
+    // (an empty dataset has no data pointer to hand to memcmp)
+    if (!values.empty()) CHECK(std::memcmp(values.data(), b.at(path).data(), values.size() * sizeof(double)) == 0);
   }
 }
 
