@@ -84,6 +84,7 @@ void InteriorBatch::step(double t, double dt) {
   const std::size_t n = heat_.size();
   set_surroundings();
   std::fill(heat_.heat_source().begin(), heat_.heat_source().end(), 0.0);
+  if (sources_) sources_(t, dt, heat_.heat_source());
   released_.reset(n);
   if (processes_.empty()) {
     heat_.step(dt);

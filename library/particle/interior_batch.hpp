@@ -8,7 +8,8 @@
 //   boundary     the surroundings per particle (set_surroundings(): fluid temperature,
 //                pressure, relative speed, heat transfer coefficient, radiation
 //                temperature) into the surface condition Tbc;
-//   step         volumetric sources zeroed, before_heat_step() of each process, the
+//   step         volumetric sources zeroed, the host's own sources added
+//                (set_volumetric_sources()), before_heat_step() of each process, the
 //                implicit heat step, after_heat_step() of each process;
 //   sources      per particle: heat given to the fluid (what the processes carried out
 //                minus what entered through the surface) and mass per species, summed
@@ -24,6 +25,7 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -91,6 +93,13 @@ class InteriorBatch {
   // Puts the environment into the surface condition now (step() does it too).
   void set_surroundings();
 
+  // The host's own volumetric sources [W/m3, per cell p * cells + i] besides the processes'
+  // (e.g. radiation a CFD zone deposits inside the particles, microwave heating, a test's
+  // internal heater): step(t, dt) calls it with heat().heat_source() right after zeroing
+  // the sources and before the processes' before_heat_step(), to add into. Empty: none.
+  using VolumetricSources = std::function<void(double t, double dt, std::span<double> Q)>;
+  void set_volumetric_sources(VolumetricSources sources) { sources_ = std::move(sources); }
+
   // One step of every particle from time t.
   void step(double t, double dt);
   // What the processes released in the last step.
@@ -125,6 +134,7 @@ class InteriorBatch {
   const thermo::CondensedPhase* material_;
   std::vector<std::unique_ptr<Process>> processes_;
   BaseProperties base_;
+  VolumetricSources sources_;
   ParticleEnvironment environment_;
   ReleasedSources released_;
   InteriorSources pending_;

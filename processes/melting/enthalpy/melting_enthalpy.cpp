@@ -4,8 +4,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 #include <sstream>
 #include <stdexcept>
+#include <string>
 
 #include "core/error.hpp"
 #include "core/strings.hpp"
@@ -26,8 +28,6 @@ using particle::Shape;
 constexpr double kGhostRadiusFraction = 1e-6;
 // Below this many cells a parallel loop costs more than it saves.
 constexpr std::size_t kParallelCells = 16384;
-constexpr double kStateMagic = 4.2117e7;  // tags a melting/enthalpy state vector
-constexpr double kStateVersion = 1.0;
 
 enum Override : char { kNone = 0, kPinned = 1, kGhost = 2 };
 
@@ -49,8 +49,9 @@ bool is_water(const thermo::CondensedPhase& m) {
 class MeltingEnthalpy final : public particle::Process {
  public:
   MeltingEnthalpy(const Parameters& p, const particle::ProcessBuildContext& ctx)
-      : shape_(ctx.shape), cells_(ctx.cells), count_(ctx.particles) {
-    if (!ctx.material || !ctx.heat) throw std::logic_error("melting/enthalpy: built without material or interior");
+      : shape_(ctx.shape), cells_(ctx.cells), heat_(ctx.heat), state_(ctx.state) {
+    if (!ctx.material || !ctx.heat || !ctx.state)
+      throw std::logic_error("melting/enthalpy: built without material, interior or state");
     material_ = ctx.material;
     const auto& melting = material_->melting();
     const std::string missing = "material '" + material_->name() +
@@ -102,25 +103,22 @@ class MeltingEnthalpy final : public particle::Process {
     else if (is_water(*material_)) melt_species_ = "H2O(l)";
     else melt_species_ = (liquid_ ? liquid_->name() : material_->name() + "(l)");
 
-    R0_.assign(ctx.heat->radius().begin(), ctx.heat->radius().end());
-    melted_.assign(count_, 0.0);
-    rate_.assign(count_, 0.0);
-    gone_.assign(count_, 0);
-    step_mass_.assign(count_, 0.0);
-    step_extra_.assign(count_, 0.0);
-    override_.assign(count_, kNone);
-    saved_alpha_.assign(count_, 0.0);
-    saved_eps_.assign(count_, 0.0);
-    saved_q_.assign(count_, 0.0);
-    sink_.assign(count_, 0.0);
-    grow_work();
-    M0_.resize(count_);
-    for (std::size_t q = 0; q < count_; ++q) {
-      energy_start_ += solid_enthalpy(*ctx.heat, q);
-      M0_[q] = solid_mass(*ctx.heat, q);
-      mass_start_ += M0_[q];
-    }
-    heat_ = ctx.heat;
+    using particle::StateExtent;
+    const std::string prefix = "melting/enthalpy/";
+    ids_.initial_radius = state_->add(prefix + "initial_radius", StateExtent::Particle);
+    ids_.initial_mass = state_->add(prefix + "initial_mass", StateExtent::Particle);
+    ids_.melted = state_->add(prefix + "melted", StateExtent::Particle);
+    ids_.rate = state_->add(prefix + "rate", StateExtent::Particle);
+    ids_.gone = state_->add(prefix + "gone", StateExtent::Particle);
+    ids_.energy_start = state_->add(prefix + "energy_start", StateExtent::Particle);
+    ids_.heat_in = state_->add(prefix + "heat_in", StateExtent::Particle);
+    ids_.source_in = state_->add(prefix + "source_in", StateExtent::Particle);
+    ids_.melt_out = state_->add(prefix + "melt_out", StateExtent::Particle);
+    ids_.released_heat = state_->add(prefix + "released_heat", StateExtent::Particle);
+    ids_.seen = state_->add(prefix + "seen", StateExtent::Particle);
+    // The particles there now start from their state at construction, as a restart
+    // rebuilds it (the checkpoint then overwrites these fields).
+    take_newcomers();
   }
 
   // A cell is above T_m only within a step, until after_heat_step() melts its excess. The
@@ -147,9 +145,18 @@ class MeltingEnthalpy final : public particle::Process {
     const auto k = heat.conductivity();
     const double factor = heat.grid().surface_conductance_factor();
     const double Tm4 = T_m_ * T_m_ * T_m_ * T_m_;
-    for (std::size_t p = 0; p < count_; ++p) {
-      override_[p] = kNone;
-      const bool gone = gone_[p] != 0;
+    take_newcomers();
+    const std::size_t count = heat.size();
+    // Scratch of this step (before_heat_step to after_heat_step, between which no particle
+    // comes or goes), sized to the batch as it is now.
+    override_.assign(count, kNone);
+    saved_alpha_.assign(count, 0.0);
+    saved_eps_.assign(count, 0.0);
+    saved_q_.assign(count, 0.0);
+    sink_.assign(count, 0.0);
+    const auto gone_flag = field(ids_.gone), rate = field(ids_.rate);
+    for (std::size_t p = 0; p < count; ++p) {
+      const bool gone = gone_flag[p] != 0.0;
       const std::size_t last = heat.index(p, cells_ - 1);
       const double G = k[last] * factor / (heat.radius()[p] / static_cast<double>(cells_));
       const double Trad4 = T_rad[p] * T_rad[p] * T_rad[p] * T_rad[p];
@@ -167,14 +174,18 @@ class MeltingEnthalpy final : public particle::Process {
       alpha[p] = 0.0;
       eps[p] = 0.0;
       q[p] = gone ? 0.0 : -q_in;
-      if (pinned && rate_[p] > 0.0) predict_melting(heat, p, q_in, dt);
+      if (pinned && rate[p] > 0.0) predict_melting(heat, p, q_in, dt);
     }
   }
 
   void after_heat_step(ProcessContext& ctx, double dt) override {
     HeatConductionBatch& heat = ctx.heat;
+    const std::size_t count = heat.size();
+    const auto gone = field(ids_.gone), melted = field(ids_.melted), rate = field(ids_.rate),
+               heat_in = field(ids_.heat_in), source_in = field(ids_.source_in), melt_out = field(ids_.melt_out),
+               released_heat = field(ids_.released_heat);
     bool touched = false;
-    for (std::size_t p = 0; p < count_; ++p) {
+    for (std::size_t p = 0; p < count; ++p) {
       if (override_[p] == kNone) continue;
       touched = true;
       heat.heat_transfer_coefficient()[p] = saved_alpha_[p];
@@ -182,112 +193,129 @@ class MeltingEnthalpy final : public particle::Process {
       heat.extra_heat_flux()[p] = saved_q_[p];
     }
     const double angle = particle::angle_factor(shape_);
-    for (std::size_t p = 0; p < count_; ++p) {
-      heat_in_ += heat.surface_heat()[p];
+    for (std::size_t p = 0; p < count; ++p) {
+      heat_in[p] += heat.surface_heat()[p];
       // the latent-heat sink of predict_melting() is this process's own, not a source
       const double V_last = heat.grid().cell_volume(cells_ - 1, heat.radius()[p]);
-      source_in_ += heat.source_heat()[p] + angle * sink_[p] * V_last * dt;
+      source_in[p] += heat.source_heat()[p] + angle * sink_[p] * V_last * dt;
     }
 
     grow_work();
-    const bool parallel = count_ * cells_ >= kParallelCells;
+    step_mass_.assign(count, 0.0);
+    step_extra_.assign(count, 0.0);
+    const auto R0 = field(ids_.initial_radius);
+    const bool parallel = count * cells_ >= kParallelCells;
     bool melted_any = false;
 #pragma omp parallel for schedule(static) if (parallel) reduction(|| : melted_any)
-    for (std::size_t p = 0; p < count_; ++p) {
+    for (std::size_t p = 0; p < count; ++p) {
       const int thread = omp_get_thread_num();
-      melt_particle(heat, p, dt, work_[static_cast<std::size_t>(thread)]);
+      melt_particle(heat, p, dt, R0[p], gone[p], work_[static_cast<std::size_t>(thread)]);
       melted_any = melted_any || step_mass_[p] > 0.0 || step_extra_[p] != 0.0;
     }
 
-    double heat_out = 0.0, solid_scale = 0.0;
-    for (std::size_t p = 0; p < count_; ++p) {
+    for (std::size_t p = 0; p < count; ++p) {
       if (step_mass_[p] > 0.0) ctx.released.add_mass(melt_species_, p, step_mass_[p]);
       ctx.released.add_heat(p, step_mass_[p] * h_release_ + step_extra_[p]);
-      heat_out += step_mass_[p] * h_release_ + step_extra_[p];
-      solid_scale += step_mass_[p] * (h_m_ + L_) + step_extra_[p];
-      melted_[p] += step_mass_[p];
-      rate_[p] = step_mass_[p] / dt;
+      released_heat[p] += step_mass_[p] * h_release_ + step_extra_[p];
+      melt_out[p] += step_mass_[p] * (h_m_ + L_) + step_extra_[p];
+      melted[p] += step_mass_[p];
+      rate[p] = step_mass_[p] / dt;
     }
-    released_heat_ += heat_out;
-    melt_out_ += solid_scale;
 
     if (touched || melted_any) {
       heat.update_outputs();  // the remapped state with the surroundings' boundary data
-      for (std::size_t p = 0; p < count_; ++p)
-        if (override_[p] != kNone || gone_[p]) heat.set_surface_temperature(p, T_m_);
+      for (std::size_t p = 0; p < count; ++p)
+        if (override_[p] != kNone || gone[p] != 0.0) heat.set_surface_temperature(p, T_m_);
     }
   }
 
   std::vector<particle::ProcessProbe> probes() const override { return probe_list(); }
 
   double probe(const std::string& quantity, std::size_t particle) const override {
-    if (quantity == "melted_mass") return melted_.at(particle);
-    if (quantity == "solid_mass") return solid_mass(*heat_, particle);
-    if (quantity == "melting_rate") return rate_.at(particle);
-    if (quantity == "melted_fraction") return melted_.at(particle) / M0_.at(particle);
-    if (quantity == "solid_enthalpy") return solid_enthalpy(*heat_, particle);
+    if (quantity == "melted_mass") return field(ids_.melted)[checked(particle)];
+    if (quantity == "solid_mass") return solid_mass(*heat_, checked(particle));
+    if (quantity == "melting_rate") return field(ids_.rate)[checked(particle)];
+    if (quantity == "melted_fraction") return field(ids_.melted)[checked(particle)] / initial_mass(particle);
+    if (quantity == "solid_enthalpy") return solid_enthalpy(*heat_, checked(particle));
     return Process::probe(quantity, particle);
   }
 
   std::vector<std::pair<std::string, std::vector<double>>> particle_fields() const override {
-    std::vector<double> solid(count_);
-    for (std::size_t p = 0; p < count_; ++p) solid[p] = solid_mass(*heat_, p);
-    return {{"melted_mass", melted_}, {"melting_rate", rate_}, {"solid_mass", solid}};
+    const std::size_t count = heat_->size();
+    std::vector<double> solid(count);
+    for (std::size_t p = 0; p < count; ++p) solid[p] = solid_mass(*heat_, p);
+    const auto melted = field(ids_.melted), rate = field(ids_.rate);
+    return {{"melted_mass", std::vector<double>(melted.begin(), melted.end())},
+            {"melting_rate", std::vector<double>(rate.begin(), rate.end())},
+            {"solid_mass", solid}};
   }
 
-  std::vector<double> save_state() const override {
-    std::vector<double> s{kStateMagic, kStateVersion, static_cast<double>(count_), energy_start_, heat_in_,
-                          source_in_,  melt_out_,     released_heat_};
-    s.insert(s.end(), melted_.begin(), melted_.end());
-    s.insert(s.end(), rate_.begin(), rate_.end());
-    for (char g : gone_) s.push_back(g ? 1.0 : 0.0);
-    return s;
-  }
-
-  void restore_state(const std::vector<double>& s) override {
-    if (s.size() != 8 + 3 * count_ || s[0] != kStateMagic || s[1] != kStateVersion ||
-        s[2] != static_cast<double>(count_))
-      throw std::invalid_argument("melting/enthalpy: the checkpoint state does not fit (another process, version or "
-                                  "particle count)");
-    energy_start_ = s[3];
-    heat_in_ = s[4];
-    source_in_ = s[5];
-    melt_out_ = s[6];
-    released_heat_ = s[7];
-    auto it = s.begin() + 8;
-    std::copy(it, it + static_cast<std::ptrdiff_t>(count_), melted_.begin());
-    it += static_cast<std::ptrdiff_t>(count_);
-    std::copy(it, it + static_cast<std::ptrdiff_t>(count_), rate_.begin());
-    it += static_cast<std::ptrdiff_t>(count_);
-    for (std::size_t p = 0; p < count_; ++p) gone_[p] = it[static_cast<std::ptrdiff_t>(p)] != 0.0 ? char(1) : char(0);
-  }
+  bool follows_particles() const override { return true; }
 
   std::vector<std::string> summary() const override {
-    double solid = 0.0, energy = 0.0, melted = 0.0;
+    // The books of the particles in the batch now (a particle that left took its own).
+    const std::size_t count = heat_->size();
+    const auto melted_p = field(ids_.melted), gone = field(ids_.gone), start = field(ids_.energy_start),
+               heat_in_p = field(ids_.heat_in), source_in_p = field(ids_.source_in), melt_out_p = field(ids_.melt_out),
+               released_p = field(ids_.released_heat), seen = field(ids_.seen);
+    double solid = 0.0, energy = 0.0, melted = 0.0, energy_start = 0.0, mass_start = 0.0;
+    double heat_in = 0.0, source_in = 0.0, melt_out = 0.0, released_heat = 0.0;
     std::size_t out = 0;
-    for (std::size_t p = 0; p < count_; ++p) {
+    for (std::size_t p = 0; p < count; ++p) {
       solid += solid_mass(*heat_, p);
-      energy += solid_enthalpy(*heat_, p);
-      melted += melted_[p];
-      out += gone_[p] ? 1 : 0;
+      const double now = solid_enthalpy(*heat_, p);
+      energy += now;
+      energy_start += seen[p] != 0.0 ? start[p] : now;  // a newcomer starts with its first step
+      mass_start += initial_mass(p);
+      melted += melted_p[p];
+      heat_in += heat_in_p[p];
+      source_in += source_in_p[p];
+      melt_out += melt_out_p[p];
+      released_heat += released_p[p];
+      out += gone[p] != 0.0 ? 1 : 0;
     }
-    const double residual = energy - energy_start_ - heat_in_ - source_in_ + melt_out_;
-    const double scale = std::max({std::abs(heat_in_), std::abs(source_in_), std::abs(melt_out_), 1e-300});
+    const double residual = energy - energy_start - heat_in - source_in + melt_out;
+    const double scale = std::max({std::abs(heat_in), std::abs(source_in), std::abs(melt_out), 1e-300});
     std::ostringstream a, b, c;
     a.precision(8);
     b.precision(8);
     c.precision(8);
-    a << "melting/enthalpy: melted " << melted << " kg, solid left " << solid << " kg (initially " << mass_start_
-      << " kg), " << out << " of " << count_ << " particles melted out; T_m " << T_m_ << " K, L_f " << L_ << " J/kg";
-    b << "melting/enthalpy energy balance (solid's enthalpy scale): solid enthalpy change " << energy - energy_start_
-      << " J = heat in " << heat_in_ << " J + sources " << source_in_ << " J - carried out with the melt " << melt_out_
+    a << "melting/enthalpy: melted " << melted << " kg, solid left " << solid << " kg (initially " << mass_start
+      << " kg), " << out << " of " << count << " particles melted out; T_m " << T_m_ << " K, L_f " << L_ << " J/kg";
+    b << "melting/enthalpy energy balance (solid's enthalpy scale): solid enthalpy change " << energy - energy_start
+      << " J = heat in " << heat_in << " J + sources " << source_in << " J - carried out with the melt " << melt_out
       << " J; residual " << residual << " J (" << residual / scale << " relative)";
-    c << "melting/enthalpy: handed to the fluid with the melt (" << melt_species_ << ") " << released_heat_ << " J, h = "
+    c << "melting/enthalpy: handed to the fluid with the melt (" << melt_species_ << ") " << released_heat << " J, h = "
       << h_release_ << " J/kg at T_m on the scale of '" << (liquid_ ? liquid_->name() : material_->name()) << "'";
     return {a.str(), b.str(), c.str()};
   }
 
  private:
+  std::span<double> field(particle::InteriorState::Id id) const { return state_->values(id); }
+  std::size_t checked(std::size_t particle) const {
+    if (particle >= heat_->size())
+      throw std::out_of_range("melting/enthalpy: particle " + std::to_string(particle) + " of " +
+                              std::to_string(heat_->size()));
+    return particle;
+  }
+  // The initial solid mass of particle p (of its state now when it has not been stepped yet).
+  double initial_mass(std::size_t p) const {
+    return field(ids_.seen)[p] != 0.0 ? field(ids_.initial_mass)[p] : solid_mass(*heat_, p);
+  }
+  // Particles not seen before (those there at construction, then newcomers appended by the
+  // host) start their books from their state now: radius, mass, enthalpy.
+  void take_newcomers() {
+    const auto seen = field(ids_.seen), R0 = field(ids_.initial_radius), M0 = field(ids_.initial_mass),
+               start = field(ids_.energy_start);
+    for (std::size_t p = 0; p < seen.size(); ++p) {
+      if (seen[p] != 0.0) continue;
+      R0[p] = heat_->radius()[p];
+      M0[p] = solid_mass(*heat_, p);
+      start[p] = solid_enthalpy(*heat_, p);
+      seen[p] = 1.0;
+    }
+  }
+
   double u(double T) const { return material_->density(T) * material_->enthalpy(T); }  // J/m3, T <= T_m
   // rho (h(T) - h(T_m)) for T >= T_m with rho cp on its tangent (adjust_properties()) [J/m3].
   double excess_enthalpy(double T) const {
@@ -363,13 +391,15 @@ class MeltingEnthalpy final : public particle::Process {
   // throughout; the results step_mass_[p] (kg) and step_extra_[p] (J of heat beyond the
   // melt's enthalpy h_s(T_m) + L_f: a cell that melted completely, a particle that melted
   // out) are physical.
-  void melt_particle(HeatConductionBatch& heat, std::size_t p, double dt, std::vector<double>& work) {
+  // R0 is the particle's initial radius, gone its melted-out flag (set here, 0 or 1).
+  void melt_particle(HeatConductionBatch& heat, std::size_t p, double dt, double R0, double& gone,
+                     std::vector<double>& work) {
     step_mass_[p] = 0.0;
     step_extra_[p] = 0.0;
     const std::size_t N = cells_;
     double* T = heat.temperature().data() + heat.index(p, 0);
     const double R = heat.radius()[p];
-    if (gone_[p]) {  // a ghost stays at T_m: heat a source put into it goes on as heat
+    if (gone != 0.0) {  // a ghost stays at T_m: heat a source put into it goes on as heat
       double extra = 0.0;
       for (std::size_t i = 0; i < N; ++i) {
         if (T[i] == T_m_) continue;
@@ -447,7 +477,7 @@ class MeltingEnthalpy final : public particle::Process {
     const double W = w_lag[N];
     const int n = particle::exponent(shape_);
     const double R_new = std::pow((n + 1) * std::max(W, 0.0), 1.0 / (n + 1));
-    const double R_ghost = kGhostRadiusFraction * R0_[p];
+    const double R_ghost = kGhostRadiusFraction * R0;
     if (!(R_new > R_ghost)) {
       // Melted out: everything but the ghost at T_m leaves as liquid.
       const double W_ghost = particle::volume_coordinate(shape_, R_ghost);
@@ -457,7 +487,7 @@ class MeltingEnthalpy final : public particle::Process {
       step_extra_[p] = angle * (e_out - m_out * (h_m_ + L_));
       for (std::size_t i = 0; i < N; ++i) T[i] = T_m_;
       heat.radius()[p] = R_ghost;
-      gone_[p] = 1;
+      gone = 1.0;
       return;
     }
 
@@ -472,22 +502,33 @@ class MeltingEnthalpy final : public particle::Process {
   }
 
   Shape shape_;
-  std::size_t cells_, count_;
+  std::size_t cells_;
   const thermo::CondensedPhase* material_ = nullptr;
   const thermo::CondensedPhase* liquid_ = nullptr;
   const HeatConductionBatch* heat_ = nullptr;
+  // The per-particle state in the host's InteriorState (it follows the particles through
+  // append, select and checkpoints): initial radius (m) and solid mass (kg), kg melted since
+  // the start, kg/s over the last step, melted out (0 or 1), and the energy books on the
+  // solid's scale [J]: the solid's enthalpy now = energy_start + heat_in through the
+  // surface + source_in of volumetric sources - melt_out carried out with the melt;
+  // released_heat is what the fluid received with the melt; seen (0 or 1): the books have
+  // been started.
+  particle::InteriorState* state_ = nullptr;
+  struct Fields {
+    particle::InteriorState::Id initial_radius, initial_mass, melted, rate, gone, energy_start, heat_in, source_in,
+        melt_out, released_heat, seen;
+  } ids_{};
   double T_m_ = 0.0, L_ = 0.0, rho_m_ = 0.0, h_m_ = 0.0, u_m_ = 0.0, h_release_ = 0.0;
   double C_m_ = 0.0, C_slope_ = 0.0;  // rho cp at T_m [J/(m3 K)] and its slope from below [J/(m3 K2)]
   std::string melt_species_;
-  std::vector<double> R0_, M0_, melted_, rate_, step_mass_, step_extra_;
-  std::vector<char> gone_, override_;
+  // Scratch of one step, sized to the batch at its hooks: what melted (kg, J beyond the
+  // melt's enthalpy), the surface condition overridden and what it was, the latent-heat
+  // sink in the outer cell [W/m3] (predict_melting()).
+  std::vector<double> step_mass_, step_extra_;
+  std::vector<char> override_;
   std::vector<double> saved_alpha_, saved_eps_, saved_q_;
-  std::vector<double> sink_;  // latent-heat sink of this step in the outer cell [W/m3] (predict_melting())
+  std::vector<double> sink_;
   std::vector<std::vector<double>> work_;  // per thread: faces and values of one particle
-  // Energy books on the solid's scale [J]: the solid's enthalpy now = start + heat in
-  // through the surface + volumetric sources - what left with the melt.
-  double mass_start_ = 0.0;  // kg, of the initial state (rebuilt identically on a restart)
-  double energy_start_ = 0.0, heat_in_ = 0.0, source_in_ = 0.0, melt_out_ = 0.0, released_heat_ = 0.0;
 };
 
 }  // namespace

@@ -22,6 +22,10 @@
 // Q' = -m' L_f predicted for this step, so that it stays at T_m during the step instead of
 // overshooting it (the seed's m' then corrects the prediction). A particle that has melted
 // completely keeps a ghost of 1e-6 of its radius at T_m and exchanges nothing more.
+// The per-particle state (initial radius and mass, melted mass, rate, melted-out flag,
+// energy books) lives in the host's state (particle/interior_state.hpp, fields
+// "melting/enthalpy/..."): it follows the particles through append and select and is
+// checkpointed by the host; a particle appended later starts its books at its first step.
 // The user writes, under a particle component:
 //
 //   processes:

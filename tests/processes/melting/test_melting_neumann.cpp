@@ -24,7 +24,6 @@
 #include "melting_driver.hpp"
 
 using namespace xdem;
-using particle::HeatConductionBatch;
 using particle::Shape;
 
 namespace {
@@ -68,7 +67,9 @@ struct FrontErrors {
 FrontErrors run(const Neumann& nm, double half, std::size_t cells, double t0, double t_end, double dt) {
   const double X0 = nm.front(t0);
   const double centre = half + X0;  // x of the plate's mid-plane
-  HeatConductionBatch heat(Shape::Plate, cells, 1);
+  const auto material = thermo::CondensedPhase::constant("neumann_solid", nm.rho, nm.c_s, nm.k_s);
+  test::MeltingRig rig(Shape::Plate, cells, 1, material);
+  auto& heat = rig.heat;
   heat.set_radius(half);
   heat.set_properties(nm.rho * nm.c_s, nm.k_s);
   auto T = heat.temperature();
@@ -83,18 +84,16 @@ FrontErrors run(const Neumann& nm, double half, std::size_t cells, double t0, do
     T[i] = sum;
   }
   heat.set_time(t0);
-  const auto material = thermo::CondensedPhase::constant("neumann_solid", nm.rho, nm.c_s, nm.k_s);
   std::ostringstream yaml;
   yaml.precision(17);
   yaml << "melting_temperature: " << nm.T_m << " K, latent_heat: " << nm.L << " J/kg";
-  auto process = test::make_melting(heat, material, yaml.str());
-  test::MeltingBooks books;
+  rig.build(yaml.str());
   FrontErrors err;
   const auto steps = static_cast<long>(std::llround((t_end - t0) / dt));
   for (long s = 1; s <= steps; ++s) {
     const double ta = t0 + static_cast<double>(s - 1) * dt, tb = t0 + static_cast<double>(s) * dt;
     heat.extra_heat_flux()[0] = -nm.mean_flux(ta, tb);
-    test::melting_step(heat, material, *process, dt, books);
+    rig.step(dt);
     if (tb >= 4 * t0) {
       const double X_num = centre - heat.radius()[0], X = nm.front(tb);
       err.position = std::max(err.position, std::abs(X_num - X) / X);

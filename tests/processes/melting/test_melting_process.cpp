@@ -2,18 +2,20 @@
 // melting (bit-for-bit no change) below T_m; a closed melting particle (adiabatic, heated
 // inside) conserves energy and mass to round-off for plate, cylinder and sphere, through
 // interior melting and melting out; the melt's enthalpy handed to the fluid on the
-// liquid's scale; save/restore continues bit-for-bit.
+// liquid's scale; save/restore continues bit-for-bit; particles re-sorted, removed and
+// added mid-run continue bit for bit.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <vector>
 
 #include "core/error.hpp"
 #include "melting_driver.hpp"
+#include "support/follow_particles.hpp"
 
 using namespace xdem;
-using particle::HeatConductionBatch;
 using particle::Shape;
 
 namespace {
@@ -25,11 +27,11 @@ const thermo::CondensedPhaseDatabase& database() {
 
 // The located message of the InputError that building the process with `yaml` throws.
 std::string build_error(const std::string& yaml, const thermo::CondensedPhase& material, double T0 = 260.0) {
-  HeatConductionBatch heat(Shape::Sphere, 10, 1);
-  heat.set_radius(0.01);
-  heat.set_temperature(T0);
+  test::MeltingRig rig(Shape::Sphere, 10, 1, material);
+  rig.heat.set_radius(0.01);
+  rig.heat.set_temperature(T0);
   try {
-    test::make_melting(heat, material, yaml, &database());
+    rig.build(yaml, &database());
   } catch (const InputError& e) {
     return e.what();
   }
@@ -63,31 +65,29 @@ TEST_CASE("no melting below the melting temperature: bit-for-bit the plain heat 
   const auto& ice = database().get("ice");
   for (Shape shape : kShapes) {
     INFO(particle::shape_name(shape));
-    auto setup = [&](HeatConductionBatch& b) {
+    auto setup = [&](particle::HeatConductionBatch& b) {
       b.set_radius(0.01);
       b.set_temperature(250.0);
       b.set_convection(500.0, 272.0);  // surroundings below T_m: the ice warms towards 272 K
       b.set_radiation(0.9, 273.0);
     };
-    HeatConductionBatch plain(shape, 12, 2), melting(shape, 12, 2);
-    setup(plain);
-    setup(melting);
-    test::use_material(plain, ice, nullptr);
-    auto process = test::make_melting(melting, ice, "latent_heat: 334 kJ/kg");
-    test::use_material(melting, ice, process.get());
-    test::MeltingBooks books;
+    // the same host, without the process
+    test::MeltingRig plain(shape, 12, 2, ice), melting(shape, 12, 2, ice);
+    setup(plain.heat);
+    setup(melting.heat);
+    melting.build("latent_heat: 334 kJ/kg");
     for (int s = 0; s < 2000; ++s) {
       plain.step(0.5);
-      test::melting_step(melting, ice, *process, 0.5, books);
+      melting.step(0.5);
     }
-    CHECK(plain.temperature()[0] > 271.9);  // close to the surroundings, still solid
-    for (std::size_t j = 0; j < plain.temperature().size(); ++j)
-      REQUIRE(melting.temperature()[j] == plain.temperature()[j]);
-    CHECK(melting.radius()[0] == 0.01);
-    CHECK(process->probe("melted_mass", 0) == 0.0);
-    CHECK(process->probe("melting_rate", 1) == 0.0);
-    CHECK(books.released_mass == 0.0);
-    CHECK(books.released_heat == 0.0);
+    CHECK(plain.heat.temperature()[0] > 271.9);  // close to the surroundings, still solid
+    for (std::size_t j = 0; j < plain.heat.temperature().size(); ++j)
+      REQUIRE(melting.heat.temperature()[j] == plain.heat.temperature()[j]);
+    CHECK(melting.heat.radius()[0] == 0.01);
+    CHECK(melting.probe("melted_mass", 0) == 0.0);
+    CHECK(melting.probe("melting_rate", 1) == 0.0);
+    CHECK(melting.books.released_mass == 0.0);
+    CHECK(melting.books.released_heat == 0.0);
   }
 }
 
@@ -95,19 +95,18 @@ TEST_CASE("no mass melts while every cell is below the melting temperature", "[m
   // Warm water around cold ice: the surface is held at T_m once it gets there, but mass
   // melts only when the outer cell has been heated to T_m.
   const auto& ice = database().get("ice");
-  HeatConductionBatch heat(Shape::Sphere, 20, 1);
+  test::MeltingRig rig(Shape::Sphere, 20, 1, ice);
+  auto& heat = rig.heat;
   heat.set_radius(0.018);
   heat.set_temperature(257.15);
   heat.set_convection(900.0, 299.15);
-  auto process = test::make_melting(heat, ice, "latent_heat: 334 kJ/kg");
-  test::use_material(heat, ice, process.get());
-  test::MeltingBooks books;
+  rig.build("latent_heat: 334 kJ/kg");
   bool melted = false;
   for (int s = 0; s < 4000 && !melted; ++s) {
     const auto T = heat.temperature();
     const double hottest = *std::max_element(T.begin(), T.end());
-    test::melting_step(heat, ice, *process, 0.005, books);
-    melted = process->probe("melted_mass", 0) > 0.0;
+    rig.step(0.005);
+    melted = rig.probe("melted_mass", 0) > 0.0;
     if (hottest < 273.15 - 1.0) {  // far from T_m at the start of the step: nothing can melt in it
       REQUIRE_FALSE(melted);
       REQUIRE(heat.radius()[0] == 0.018);
@@ -127,15 +126,15 @@ TEST_CASE("a melting particle conserves energy and mass to round-off", "[melting
   for (const thermo::CondensedPhase* material : {&constant, &ice}) {
     for (Shape shape : kShapes) {
       INFO(material->name() << ", " << particle::shape_name(shape));
-      HeatConductionBatch heat(shape, 16, 2);
+      test::MeltingRig rig(shape, 16, 2, *material);
+      auto& heat = rig.heat;
+      auto& books = rig.books;
       heat.set_radius(0.005);
       heat.set_temperature(265.0);
       heat.radius()[1] = 0.004;
-      auto process = test::make_melting(heat, *material, "melting_temperature: 273.15 K, latent_heat: 334 kJ/kg");
-      test::use_material(heat, *material, process.get());
+      const auto* process = &rig.build("melting_temperature: 273.15 K, latent_heat: 334 kJ/kg");
       auto sum = [&](const char* q) { return process->probe(q, 0) + process->probe(q, 1); };
       const double E0 = sum("solid_enthalpy"), M0 = sum("solid_mass");
-      test::MeltingBooks books;
       double worst_energy = 0.0, worst_mass = 0.0;
       auto check_books = [&] {
         const double in = books.source_heat + books.surface_heat;
@@ -143,13 +142,13 @@ TEST_CASE("a melting particle conserves energy and mass to round-off", "[melting
         worst_mass = std::max(worst_mass, std::abs(sum("solid_mass") + sum("melted_mass") - M0) / M0);
         REQUIRE(std::abs(books.released_mass - sum("melted_mass")) <= 1e-14 * M0);
       };
-      auto inner_source = [&heat](std::span<double> Q) {
+      rig.sources = [&heat](std::span<double> Q) {
         for (std::size_t p = 0; p < heat.size(); ++p)
           for (std::size_t i = 0; i < heat.cells() / 2; ++i) Q[heat.index(p, i)] = 2e8;  // W/m3
       };
       bool interior_melting_seen = false;
       for (int s = 0; s < 600; ++s) {
-        test::melting_step(heat, *material, *process, 0.01, books, inner_source);
+        rig.step(0.01);
         if (process->probe("melted_mass", 0) > 0 && heat.temperature()[heat.index(0, 15)] < 273.0)
           interior_melting_seen = true;
         // adiabatic: what crosses the surface is the round-off of the solve
@@ -158,18 +157,19 @@ TEST_CASE("a melting particle conserves energy and mass to round-off", "[melting
       }
       CHECK(interior_melting_seen);
       CHECK(sum("melted_fraction") > 0.5);
+      rig.sources = nullptr;
       heat.set_convection(2000.0, 300.0);
       // melted out but for the ghost of 1e-6 of the radius
       const double ghost = std::pow(1e-6, particle::exponent(shape) + 1);
       int steps = 0;
       while (process->probe("melted_fraction", 0) < 1.0 - 2 * ghost || process->probe("melted_fraction", 1) < 1.0 - 2 * ghost) {
         REQUIRE(++steps < 20000);
-        test::melting_step(heat, *material, *process, 0.01, books);
+        rig.step(0.01);
         check_books();
       }
       for (int s = 0; s < 100; ++s) {  // melted out: nothing more crosses the surface
         const double before = books.surface_heat;
-        test::melting_step(heat, *material, *process, 0.01, books);
+        rig.step(0.01);
         REQUIRE(books.surface_heat == before);
         check_books();
       }
@@ -189,15 +189,15 @@ TEST_CASE("the melt's enthalpy goes to the fluid on the liquid's scale", "[melti
   // particle's books close to round-off with the latter.
   const auto& ice = database().get("ice");
   const auto& water = database().get("water");
-  HeatConductionBatch heat(Shape::Sphere, 20, 1);
+  test::MeltingRig rig(Shape::Sphere, 20, 1, ice);
+  auto& heat = rig.heat;
+  const auto& books = rig.books;
   heat.set_radius(0.01);
   heat.set_temperature(260.0);
   heat.set_convection(1000.0, 300.0);
-  auto process = test::make_melting(heat, ice, "latent_heat: 334 kJ/kg, liquid: water", &database());
-  test::use_material(heat, ice, process.get());
+  const auto* process = &rig.build("latent_heat: 334 kJ/kg, liquid: water", &database());
   const double E0 = process->probe("solid_enthalpy", 0);
-  test::MeltingBooks books;
-  for (int s = 0; s < 4000; ++s) test::melting_step(heat, ice, *process, 0.01, books);
+  for (int s = 0; s < 4000; ++s) rig.step(0.01);
   const double m = process->probe("melted_mass", 0);
   REQUIRE(m > 0.5 * process->probe("solid_mass", 0));
   CHECK(books.released_mass == Approx(m).epsilon(1e-14));
@@ -212,36 +212,65 @@ TEST_CASE("the melt's enthalpy goes to the fluid on the liquid's scale", "[melti
 
 TEST_CASE("melting/enthalpy restarts bit-for-bit from its saved state", "[melting][restart]") {
   const auto& ice = database().get("ice");
-  auto make_batch = [] {
-    HeatConductionBatch b(Shape::Sphere, 15, 3);
-    b.set_radius(0.01);
-    b.set_temperature(262.0);
-    b.set_convection(800.0, 295.0);
-    return b;
+  auto make_rig = [&ice] {
+    auto rig = std::make_unique<test::MeltingRig>(Shape::Sphere, 15, 3, ice);
+    rig->heat.set_radius(0.01);
+    rig->heat.set_temperature(262.0);
+    rig->heat.set_convection(800.0, 295.0);
+    rig->build("latent_heat: 334 kJ/kg");
+    return rig;
   };
-  HeatConductionBatch a = make_batch();
-  auto pa = test::make_melting(a, ice, "latent_heat: 334 kJ/kg");
-  test::use_material(a, ice, pa.get());
-  test::MeltingBooks books;
-  for (int s = 0; s < 3000; ++s) test::melting_step(a, ice, *pa, 0.01, books);
-  REQUIRE(pa->probe("melted_mass", 0) > 0.0);
-  const auto heat_state = a.save_state();
-  const auto process_state = pa->save_state();
+  auto a = make_rig();
+  for (int s = 0; s < 3000; ++s) a->step(0.01);
+  REQUIRE(a->probe("melted_mass", 0) > 0.0);
+  const auto state = a->interior.save();
 
-  HeatConductionBatch b = make_batch();
-  auto pb = test::make_melting(b, ice, "latent_heat: 334 kJ/kg");
-  test::use_material(b, ice, pb.get());
-  b.restore_state(heat_state);
-  pb->restore_state(process_state);
+  auto b = make_rig();
+  b->interior.restore(state);
   for (int s = 0; s < 3000; ++s) {
-    test::melting_step(a, ice, *pa, 0.01, books);
-    test::melting_step(b, ice, *pb, 0.01, books);
+    a->step(0.01);
+    b->step(0.01);
   }
-  for (std::size_t j = 0; j < a.temperature().size(); ++j) REQUIRE(a.temperature()[j] == b.temperature()[j]);
+  for (std::size_t j = 0; j < a->heat.temperature().size(); ++j) REQUIRE(a->heat.temperature()[j] == b->heat.temperature()[j]);
   for (std::size_t p = 0; p < 3; ++p) {
-    CHECK(a.radius()[p] == b.radius()[p]);
-    CHECK(pa->probe("melted_mass", p) == pb->probe("melted_mass", p));
+    CHECK(a->heat.radius()[p] == b->heat.radius()[p]);
+    CHECK(a->probe("melted_mass", p) == b->probe("melted_mass", p));
   }
-  CHECK(pa->save_state() == pb->save_state());
-  CHECK_THROWS_AS(pb->restore_state(std::vector<double>(3, 0.0)), std::invalid_argument);
+  CHECK(a->interior.save() == b->interior.save());
+  // a checkpoint without the process's state is refused
+  auto partial = state;
+  std::erase_if(partial, [](const auto& entry) { return entry.first == "state/melting/enthalpy/melted"; });
+  REQUIRE(partial.size() + 1 == state.size());
+  CHECK_THROWS_AS(b->interior.restore(partial), std::invalid_argument);
+}
+
+TEST_CASE("melting/enthalpy: particles re-sorted, removed and added mid-run continue bit for bit",
+          "[melting][host]") {
+  // Particles of different sizes and temperatures in a warm gas: each melts at its own
+  // pace, the smallest melts out (its ghost stays). A solid of constant properties: with
+  // temperature-dependent ones the heat step's Picard iteration, converged over the whole
+  // batch, would take as many iterations as the slowest particle of the batch needs, so a
+  // particle alone would differ in the last bits.
+  const auto solid = thermo::CondensedPhase::constant("solid", 900.0, 2000.0, 2.0);
+  const auto make = [&](const std::vector<double>& radii, const std::vector<double>& temperatures) {
+    test::register_melting();
+    auto rig = std::make_unique<test::InteriorRig>(solid, thermo::CondensedPhaseDatabase{}, Shape::Sphere, 8,
+                                                   radii.size());
+    rig->surroundings("N2", 400.0, 1e5, 300.0);
+    rig->build("{type: melting/enthalpy, melting_temperature: 273.15 K, latent_heat: 334 kJ/kg}", radii, temperatures);
+    return rig;
+  };
+  // (particle 2 leaves mid-run, particle 1 melts out and stays as a ghost)
+  const std::vector<double> radii{4e-3, 1e-3, 3e-3, 3.5e-3}, temperatures{265.0, 270.0, 260.0, 255.0};
+  test::check_follows_particles(make, radii, temperatures, 40, 0.2);
+  // what the run goes through: every particle melts, the smallest melts out before the
+  // re-sorting and is carried on as a ghost, the others are still melting at the end
+  auto rig = make(radii, temperatures);
+  for (int k = 0; k < 40; ++k) rig->step(0.2);
+  CHECK(rig->heat.radius()[1] == 1e-3 * 1e-6);
+  for (int k = 0; k < 40; ++k) rig->step(0.2);
+  for (std::size_t p : {0, 2, 3}) {
+    CHECK(rig->probe("melted_fraction", p) > 0.05);
+    CHECK(rig->probe("melted_fraction", p) < 0.99);  // still melting
+  }
 }
