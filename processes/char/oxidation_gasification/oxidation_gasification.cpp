@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <span>
 #include <sstream>
 #include <stdexcept>
+#include <string>
 
 #include "core/error.hpp"
 #include "particle/process.hpp"
@@ -18,8 +20,6 @@ namespace {
 constexpr const char* kType = "char/oxidation_gasification";
 constexpr double kCarbonMolarMassDefault = 12.011e-3;  // kg/mol (IUPAC conventional)
 constexpr double kReferencePressure = 1e5;             // Pa
-constexpr double kStateMagic = 3.3917e7;
-constexpr double kStateVersion = 2.0;
 // A particle burnt out at constant density keeps this fraction of its initial radius (a
 // zero radius is singular in the interior grid), as melting/enthalpy does: a ghost of 1e-18
 // of the initial mass of a sphere, which exchanges nothing more.
@@ -71,9 +71,9 @@ class CharConversion final : public particle::Process {
         material_(ctx.material),
         heat_(ctx.heat),
         shape_(ctx.shape),
-        particles_(ctx.particles),
-        cells_(ctx.cells) {
-    if (!ctx.material || !ctx.heat || !ctx.species)
+        cells_(ctx.cells),
+        state_(ctx.state) {
+    if (!ctx.material || !ctx.heat || !ctx.species || !ctx.state)
       throw std::logic_error(std::string(kType) + ": incomplete build context");
     // A particle material that states its composition must contain carbon.
     const auto& comp = material_->composition();
@@ -157,23 +157,23 @@ class CharConversion final : public particle::Process {
                                  material_->name() + "', " + format(rho_m0_) +
                                  " kg/m3: the char is part of the particle's solid");
     eps0_ = material_->porosity() ? *material_->porosity() : 0.0;
-    char_.assign(particles_ * cells_, rho0_);
-    rate_.assign(particles_, 0.0);
-    heat_released_.assign(particles_, 0.0);
-    gone_.assign(particles_, 0);
-    k_gas_.assign(particles_, -1.0);
-    R0_.assign(heat_->radius().begin(), heat_->radius().end());
-    m0_.resize(particles_);
-    for (std::size_t q = 0; q < particles_; ++q) m0_[q] = mass(q);
+    using particle::StateExtent;
+    const std::string prefix = std::string(kType) + "/";
+    ids_.char_density = state_->add(prefix + "char", StateExtent::Cell, 1, rho0_);
+    ids_.effective = state_->add(prefix + "effective_char", StateExtent::Cell, 1, rho0_);
+    ids_.rate = state_->add(prefix + "rate", StateExtent::Particle);
+    ids_.heat_released = state_->add(prefix + "heat_released", StateExtent::Particle);
+    ids_.burnt = state_->add(prefix + "burnt", StateExtent::Particle);
+    ids_.gone = state_->add(prefix + "gone", StateExtent::Particle);
+    ids_.k_gas = state_->add(prefix + "k_gas", StateExtent::Particle, 1, -1.0);
+    ids_.initial_radius = state_->add(prefix + "initial_radius", StateExtent::Particle);
+    ids_.initial_mass = state_->add(prefix + "initial_mass", StateExtent::Particle);
+    ids_.seen = state_->add(prefix + "seen", StateExtent::Particle);
+    // The particles there now start from their state at construction, as a restart
+    // rebuilds it (the checkpoint then overwrites these fields).
+    take_newcomers();
     t_max_ = 1e300;
     for (const auto* g : gases_) t_max_ = std::min(t_max_, g->t_max());
-    seen_ = char_;
-    next_ = char_;
-    T0_.assign(char_.size(), 0.0);
-    e0_.assign(char_.size(), 0.0);
-    for (auto* v : {&lost_, &kept_, &removed_, &step_heat_, &Ts0_}) v->assign(particles_, 0.0);
-    moles_.assign(particles_ * gases_.size(), 0.0);
-    pending_.assign(particles_, 0);
     k_.assign(reactions_.size(), 0.0);
     energy_.assign(cells_, 0.0);
     w_old_.assign(cells_ + 1, 0.0);
@@ -205,11 +205,14 @@ class CharConversion final : public particle::Process {
   // the parallel model whatever the initial porosity), k_gas of the surroundings' fluid.
   // During a step the cell holds the log-mean char of the step (see before_heat_step()).
   void adjust_properties(const double* T, std::size_t count, double* rho_cp, double* k) const override {
-    for (std::size_t j = 0; j < count && j < seen_.size(); ++j) {
-      const double removed = rho0_ - seen_[j];
+    // the char the heat batch sees and the gas conductivity, per cell p * cells + i of the
+    // whole batch (the host evaluates the batch in one call)
+    const auto seen = field(ids_.effective), k_gas = field(ids_.k_gas);
+    for (std::size_t j = 0; j < count && j < seen.size(); ++j) {
+      const double removed = rho0_ - seen[j];
       if (!(removed > 0.0)) continue;
       rho_cp[j] = std::max(rho_cp[j] - removed * material_->cp(T[j]), 0.0);
-      const double kg = k_gas_[j / cells_];
+      const double kg = k_gas[j / cells_];
       if (kg < 0.0) continue;
       const double f = 1.0 - removed / rho_m0_;
       k[j] = f * k[j] + (1.0 - f) * kg;
@@ -230,27 +233,37 @@ class CharConversion final : public particle::Process {
     auto Q = heat.heat_source();
     const double angle = particle::angle_factor(shape_);
     const std::size_t G = gases_.size();
-    for (std::size_t p = 0; p < particles_; ++p) {
+    take_newcomers();
+    const std::size_t count = heat.size();
+    // Scratch of this step (before_heat_step to after_heat_step, between which no particle
+    // comes or goes), sized to the batch as it is now.
+    for (auto* v : {&next_, &T0_, &e0_}) v->assign(count * cells_, 0.0);
+    for (auto* v : {&lost_, &kept_, &removed_, &step_heat_, &Ts0_}) v->assign(count, 0.0);
+    moles_.assign(count * G, 0.0);
+    pending_.assign(count, 0);
+    const auto char_density = field(ids_.char_density), seen = field(ids_.effective), k_gas = field(ids_.k_gas),
+               gone = field(ids_.gone);
+    for (std::size_t p = 0; p < count; ++p) {
       const double pressure = p < ctx.environment.pressure.size() ? ctx.environment.pressure[p] : kReferencePressure;
       if (ctx.environment.fluid && p < ctx.environment.temperature.size()) {
         // the transport properties of a mixture are costly: reuse them while the state repeats
         const double Tg = ctx.environment.temperature[p];
         if (ctx.environment.fluid != gas_memo_.fluid || Tg != gas_memo_.T || pressure != gas_memo_.p)
           gas_memo_ = {ctx.environment.fluid, Tg, pressure, ctx.environment.fluid->properties(Tg, pressure).conductivity};
-        k_gas_[p] = gas_memo_.k;
+        k_gas[p] = gas_memo_.k;
       }
       pending_[p] = 0;
-      if (gone_[p]) continue;
+      if (gone[p] != 0.0) continue;
       faces(heat.radius()[p], w_old_);
       std::fill(moles_.begin() + static_cast<std::ptrdiff_t>(p * G),
                 moles_.begin() + static_cast<std::ptrdiff_t>((p + 1) * G), 0.0);
       double lost = 0.0, kept = 0.0, effective = 0.0;
       for (std::size_t i = 0; i < cells_; ++i) {
         const std::size_t j = p * cells_ + i;
-        const double c = char_[j];
+        const double c = char_density[j];
         const double V = angle * (w_old_[i + 1] - w_old_[i]);
         energy_[i] = 0.0;
-        next_[j] = seen_[j] = c;
+        next_[j] = seen[j] = c;
         T0_[j] = T[j];
         if (c <= 0.0) continue;
         if (!std::isfinite(T[j]) || T[j] <= 0.0)
@@ -269,7 +282,7 @@ class CharConversion final : public particle::Process {
         next_[j] = c - b;
         kept += std::exp(-x) * c * V;
         effective += b / x * V;
-        if (shrinking_ == Shrinking::None) seen_[j] = b / x;  // at constant density the radius does it
+        if (shrinking_ == Shrinking::None) seen[j] = b / x;  // at constant density the radius does it
         const double nC = b * V / carbon_;  // mol of carbon
         for (std::size_t r = 0; r < reactions_.size(); ++r) {
           const double n = nC * k_[r] / K;
@@ -318,8 +331,10 @@ class CharConversion final : public particle::Process {
     const double angle = particle::angle_factor(shape_);
     const std::size_t G = gases_.size();
     bool changed = false;
-    for (std::size_t p = 0; p < particles_; ++p) {
-      rate_[p] = 0.0;
+    const auto char_density = field(ids_.char_density), seen = field(ids_.effective), rate = field(ids_.rate),
+               heat_released = field(ids_.heat_released), burnt = field(ids_.burnt);
+    for (std::size_t p = 0; p < heat.size(); ++p) {
+      rate[p] = 0.0;
       if (!pending_[p]) continue;
       changed = true;
       double handover = 0.0, scale = 1.0;  // J to the gas; fraction of the burnt char removed
@@ -327,10 +342,10 @@ class CharConversion final : public particle::Process {
       if (shrinking_ == Shrinking::None) {
         for (std::size_t i = 0; i < cells_; ++i) {
           const std::size_t j = p * cells_ + i;
-          if (seen_[j] != next_[j])
-            handover += (seen_[j] - next_[j]) * angle * (w_old_[i + 1] - w_old_[i]) *
+          if (seen[j] != next_[j])
+            handover += (seen[j] - next_[j]) * angle * (w_old_[i + 1] - w_old_[i]) *
                         (material_->enthalpy(T[j]) - material_->enthalpy(T0_[j]));
-          char_[j] = seen_[j] = next_[j];
+          char_density[j] = seen[j] = next_[j];
         }
       } else {
         // The shell removed now took up heat during the step: rho cp T after - before.
@@ -338,7 +353,7 @@ class CharConversion final : public particle::Process {
         const double removed = shrink(heat, p, kept_[p], w_old_, w_new_, &handover);
         handover -= angle * particle::remap_conservative(w_old_, e0, w_new_, remapped_);
         scale = (removed_[p] + removed) / lost_[p];
-        for (std::size_t i = 0; i < cells_; ++i) seen_[p * cells_ + i] = next_[p * cells_ + i] = char_[p * cells_ + i];
+        for (std::size_t i = 0; i < cells_; ++i) seen[p * cells_ + i] = next_[p * cells_ + i] = char_density[p * cells_ + i];
       }
       double released_heat = handover;
       for (std::size_t g = 0; g < G; ++g) {
@@ -348,9 +363,9 @@ class CharConversion final : public particle::Process {
         released_heat += n * gases_[g]->h_molar(Ts0_[p]);
       }
       ctx.released.add_heat(p, released_heat);
-      heat_released_[p] += step_heat_[p];
-      rate_[p] = scale * lost_[p] / dt;
-      burnt_total_ += scale * lost_[p];
+      heat_released[p] += step_heat_[p];
+      rate[p] = scale * lost_[p] / dt;
+      burnt[p] += scale * lost_[p];
       pending_[p] = 0;
       check_temperatures(heat, p, ctx.time, dt);
     }
@@ -367,54 +382,67 @@ class CharConversion final : public particle::Process {
             {"char_porosity", "1", "volume-mean porosity of the particle"}};
   }
   double probe(const std::string& q, std::size_t particle) const override {
-    if (q == "char_mass") return mass(particle);
-    if (q == "char_conversion") return m0_.at(particle) > 0.0 ? 1.0 - mass(particle) / m0_.at(particle) : 0.0;
-    if (q == "char_rate") return rate_.at(particle);
-    if (q == "char_reaction_heat") return heat_released_.at(particle);
-    if (q == "char_porosity") return porosity(particle);
+    if (q == "char_mass") return mass(checked(particle));
+    if (q == "char_conversion") {
+      const double m0 = initial_mass(checked(particle));
+      return m0 > 0.0 ? 1.0 - mass(particle) / m0 : 0.0;
+    }
+    if (q == "char_rate") return field(ids_.rate)[checked(particle)];
+    if (q == "char_reaction_heat") return field(ids_.heat_released)[checked(particle)];
+    if (q == "char_porosity") return porosity(checked(particle));
     return Process::probe(q, particle);
   }
   std::vector<std::pair<std::string, std::vector<double>>> particle_fields() const override {
-    std::vector<double> x(particles_), e(particles_);
-    for (std::size_t p = 0; p < particles_; ++p) {
+    const std::size_t count = heat_->size();
+    std::vector<double> x(count), e(count);
+    for (std::size_t p = 0; p < count; ++p) {
       x[p] = probe("char_conversion", p);
       e[p] = porosity(p);
     }
-    return {{"char_conversion", std::move(x)}, {"char_porosity", std::move(e)}, {"char_rate", rate_}};
+    const auto rate = field(ids_.rate);
+    return {{"char_conversion", std::move(x)},
+            {"char_porosity", std::move(e)},
+            {"char_rate", std::vector<double>(rate.begin(), rate.end())}};
   }
-  std::vector<double> save_state() const override {
-    std::vector<double> s{kStateMagic, kStateVersion, static_cast<double>(particles_), static_cast<double>(cells_)};
-    for (const auto* v : {&char_, &rate_, &heat_released_, &k_gas_}) s.insert(s.end(), v->begin(), v->end());
-    for (char g : gone_) s.push_back(g ? 1.0 : 0.0);
-    s.push_back(burnt_total_);
-    return s;
-  }
-  void restore_state(const std::vector<double>& s) override {
-    if (s.size() != 5 + char_.size() + 4 * particles_ || s[0] != kStateMagic || s[1] != kStateVersion ||
-        s[2] != static_cast<double>(particles_) || s[3] != static_cast<double>(cells_))
-      throw std::invalid_argument(std::string(kType) + ": checkpoint state does not fit this process");
-    auto it = s.begin() + 4;
-    for (auto* v : {&char_, &rate_, &heat_released_, &k_gas_}) {
-      std::copy(it, it + static_cast<std::ptrdiff_t>(v->size()), v->begin());
-      it += static_cast<std::ptrdiff_t>(v->size());
-    }
-    for (auto& g : gone_) g = *it++ != 0.0 ? 1 : 0;
-    burnt_total_ = s.back();
-    seen_ = char_;
-    next_ = char_;
-  }
+  bool follows_particles() const override { return true; }
   std::vector<std::string> summary() const override {
-    double m0 = 0, m = 0, q = 0;
-    for (std::size_t p = 0; p < particles_; ++p) {
-      m0 += m0_[p];
+    // The books of the particles in the batch now (a particle that left took its own).
+    double m0 = 0, m = 0, q = 0, burnt = 0;
+    const auto heat_released = field(ids_.heat_released), burnt_p = field(ids_.burnt);
+    for (std::size_t p = 0; p < heat_->size(); ++p) {
+      m0 += initial_mass(p);
       m += mass(p);
-      q += heat_released_[p];
+      q += heat_released[p];
+      burnt += burnt_p[p];
     }
     return {std::string(kType) + ": char " + format(m0) + " kg at the start, " + format(m) + " kg now, consumed " +
-            format(burnt_total_) + " kg; reaction heat released in the particles " + format(q) + " J"};
+            format(burnt) + " kg; reaction heat released in the particles " + format(q) + " J"};
   }
 
  private:
+  std::span<double> field(particle::InteriorState::Id id) const { return state_->values(id); }
+  std::size_t checked(std::size_t particle) const {
+    if (particle >= heat_->size())
+      throw std::out_of_range(std::string(kType) + ": particle " + std::to_string(particle) + " of " +
+                              std::to_string(heat_->size()));
+    return particle;
+  }
+  // The initial char of particle p, kg (of its state now when it has not been stepped yet).
+  double initial_mass(std::size_t p) const {
+    return field(ids_.seen)[p] != 0.0 ? field(ids_.initial_mass)[p] : mass(p);
+  }
+  // Particles not seen before (those there at construction, then newcomers appended by the
+  // host) start from their state now: initial radius and char.
+  void take_newcomers() {
+    const auto seen = field(ids_.seen), R0 = field(ids_.initial_radius), m0 = field(ids_.initial_mass);
+    for (std::size_t p = 0; p < seen.size(); ++p) {
+      if (seen[p] != 0.0) continue;
+      R0[p] = heat_->radius()[p];
+      m0[p] = mass(p);
+      seen[p] = 1.0;
+    }
+  }
+
   void faces(double R, std::vector<double>& w) const {
     for (std::size_t f = 0; f <= cells_; ++f)
       w[f] = particle::volume_coordinate(shape_, static_cast<double>(f) / static_cast<double>(cells_) * R);
@@ -430,9 +458,10 @@ class CharConversion final : public particle::Process {
   double shrink(particle::HeatConductionBatch& heat, std::size_t p, double kept, const std::vector<double>& w_old,
                 std::vector<double>& w_new, double* shell_heat = nullptr) {
     const double angle = particle::angle_factor(shape_);
+    const auto char_density = field(ids_.char_density);
     double w_cut = w_old[cells_], inside = 0.0;
     for (std::size_t i = 0; i < cells_; ++i) {
-      const double c = char_[p * cells_ + i];
+      const double c = char_density[p * cells_ + i];
       const double m = c * angle * (w_old[i + 1] - w_old[i]);
       if (c > 0.0 && inside + m >= kept) {
         w_cut = std::min(w_old[i] + (kept - inside) / (c * angle), w_old[i + 1]);
@@ -440,14 +469,14 @@ class CharConversion final : public particle::Process {
       }
       inside += m;
     }
-    const double R_ghost = kGhostRadiusFraction * R0_[p];
+    const double R_ghost = kGhostRadiusFraction * field(ids_.initial_radius)[p];
     double R_new = std::min(radius_of(shape_, std::max(w_cut, 0.0)), heat.radius()[p]);
     if (!(R_new > R_ghost)) {
       R_new = std::min(R_ghost, heat.radius()[p]);
-      gone_[p] = 1;
+      field(ids_.gone)[p] = 1.0;
     }
     faces(R_new, w_new);
-    std::span<double> c(char_.data() + p * cells_, cells_);
+    const auto c = char_density.subspan(p * cells_, cells_);
     const double removed = angle * particle::remap_conservative(w_old, c, w_new, scratch_);
     std::copy(scratch_.begin(), scratch_.end(), c.begin());
     const double shell = heat.shrink(p, R_new);
@@ -460,29 +489,32 @@ class CharConversion final : public particle::Process {
   // beyond the species data. That is reported, located, instead of carried on.
   void check_temperatures(const particle::HeatConductionBatch& heat, std::size_t p, double time, double dt) const {
     const auto T = heat.temperature();
+    const double rate = field(ids_.rate)[p];
     for (std::size_t i = 0; i < cells_; ++i) {
       const double t = T[p * cells_ + i];
       if (std::isfinite(t) && t > 0.0 && t <= t_max_) continue;
       throw SimulationError(component_, "temperature",
                             "particle " + std::to_string(p) + " cell " + std::to_string(i) + " (" + kType + ")", time,
                             "temperature " + format(t) + " K after a step of " + format(dt) + " s that burnt " +
-                                format(100.0 * rate_[p] * dt / (mass(p) + rate_[p] * dt)) +
+                                format(100.0 * rate * dt / (mass(p) + rate * dt)) +
                                 " % of the particle's char (the species data end at " + format(t_max_) +
                                 " K): the reaction heat is applied per step; take a smaller time step");
     }
   }
 
   double mass(std::size_t p) const {
+    const auto char_density = field(ids_.char_density);
     double m = 0.0;
     for (std::size_t i = 0; i < cells_; ++i)
-      m += char_[p * cells_ + i] * particle::angle_factor(shape_) * heat_->grid().cell_volume(i, heat_->radius()[p]);
+      m += char_density[p * cells_ + i] * particle::angle_factor(shape_) * heat_->grid().cell_volume(i, heat_->radius()[p]);
     return m;
   }
   double porosity(std::size_t p) const {
+    const auto char_density = field(ids_.char_density);
     double v = 0.0, e = 0.0;
     for (std::size_t i = 0; i < cells_; ++i) {
       const double V = heat_->grid().cell_volume(i, heat_->radius()[p]);
-      const double solid = (1.0 - eps0_) * (1.0 - std::max(rho0_ - char_[p * cells_ + i], 0.0) / rho_m0_);
+      const double solid = (1.0 - eps0_) * (1.0 - std::max(rho0_ - char_density[p * cells_ + i], 0.0) / rho_m0_);
       e += (1.0 - solid) * V;
       v += V;
     }
@@ -493,24 +525,34 @@ class CharConversion final : public particle::Process {
   const thermo::CondensedPhase* material_ = nullptr;
   particle::HeatConductionBatch* heat_ = nullptr;
   particle::Shape shape_ = particle::Shape::Sphere;
-  std::size_t particles_ = 0, cells_ = 0;
+  std::size_t cells_ = 0;
   std::vector<Reaction> reactions_;
   std::vector<const thermo::Species*> gases_;
   Shrinking shrinking_ = Shrinking::None;
-  double rho0_ = 0.0, rho_m0_ = 0.0, eps0_ = 0.0, burnt_total_ = 0.0;
+  double rho0_ = 0.0, rho_m0_ = 0.0, eps0_ = 0.0;
   double carbon_ = kCarbonMolarMassDefault, carbon_formation_ = 0.0;
   double t_max_ = 0.0;  // K, where the first of the species data ends
   struct GasMemo {
     const thermo::Fluid* fluid = nullptr;
     double T = 0.0, p = 0.0, k = 0.0;
   } gas_memo_;
-  std::vector<double> char_, rate_, heat_released_, k_gas_, R0_, m0_;
-  std::vector<char> gone_;
-  // Within a step (before_heat_step() to after_heat_step()): per cell the char the heat
-  // batch sees (log-mean of the step), the char after the step, the start temperature and
-  // (constant density) rho cp T; per particle the burnt char, the char kept, the char
-  // already removed, the heat, the start surface temperature, the gas moles.
-  std::vector<double> seen_, next_, T0_, e0_;
+  // The per-particle state in the host's InteriorState (it follows the particles through
+  // append, select and checkpoints): per cell the char density [kg/m3] and the char the heat
+  // batch sees (adjust_properties(): the log-mean of the step during a step, the char
+  // density between steps); per particle kg/s over the last step, J of reaction heat and
+  // kg of char burnt since the start, burnt out (0 or 1), the fluid's conductivity
+  // [W/(m K), -1 before the first step or without a fluid], the initial radius and char,
+  // and seen (0 or 1): those have been taken.
+  particle::InteriorState* state_ = nullptr;
+  struct Fields {
+    particle::InteriorState::Id char_density, effective, rate, heat_released, burnt, gone, k_gas, initial_radius,
+        initial_mass, seen;
+  } ids_{};
+  // Scratch of one step, sized to the batch at before_heat_step(): per cell the char after
+  // the step, the start temperature and (constant density) rho cp T; per particle the burnt
+  // char, the char kept, the char already removed, the heat, the start surface temperature,
+  // the gas moles.
+  std::vector<double> next_, T0_, e0_;
   std::vector<double> lost_, kept_, removed_, step_heat_, Ts0_, moles_;
   std::vector<char> pending_;
   // Work arrays, sized once.

@@ -53,7 +53,11 @@
 // density is the material's (`char` in condensed.yaml: 200 kg/m3) unless `char_density`
 // (at most the material's) is given; a particle material whose composition holds no
 // carbon is rejected. Probes: char_mass, char_conversion, char_rate, char_reaction_heat,
-// char_porosity; the host's radius probe and particle field show the shrinking.
+// char_porosity; the host's radius probe and particle field show the shrinking. The char
+// per cell and the per-particle books live in the host's state (particle/interior_state.hpp,
+// fields "char/oxidation_gasification/..."): they follow the particles through append and
+// select and are checkpointed by the host; a particle appended later starts with the
+// initial char density and its own initial radius and char.
 // LIMITATIONS: no film or pore diffusion (no shrinking-core regime), the gas composition
 // is the YAML's, not the surroundings'; the carbon and the material share one cp.
 // YAML:

@@ -9,15 +9,19 @@
 //   particle + gas closes to round-off;
 // - shrinking at constant density: r / r0 = (m / m0)^(1/(n+1)) with the char density kept,
 //   through to burn-out;
-// - checkpoints continue bit for bit; bad input is rejected with a located message.
+// - checkpoints continue bit for bit; particles re-sorted, removed and added mid-run
+//   continue bit for bit; bad input is rejected with a located message.
 #include <catch2/catch.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
+#include <string>
 
 #include "core/error.hpp"
 #include "processes/char/oxidation_gasification/oxidation_gasification.hpp"
 #include "pyrolysis_rig.hpp"
+#include "support/follow_particles.hpp"
 #include "thermo/constants.hpp"
 
 using namespace pyrolysis_test;
@@ -77,6 +81,13 @@ double adiabatic_reference(double T0, double y, DH dh) {
     T += s * (a + 2 * b + 2 * c + d) / 6;
   }
   return T;
+}
+
+// CO2 gasification (CO2 mole fraction 0.5) with shrinking `mode` and pre-exponential A [1/s] (the
+// checkpoint and host tests).
+std::string co2_gasification(const std::string& mode, const std::string& A) {
+  return "{type: char/oxidation_gasification, shrinking: " + mode + ", CO2_fraction: 0.5, co2_pre_exponential: " + A +
+         " 1/s, co2_activation_energy: 200 kJ/mol}";
 }
 
 }  // namespace
@@ -327,20 +338,15 @@ TEST_CASE("char/oxidation_gasification: a step too long for the reaction heat is
 
 TEST_CASE("char/oxidation_gasification: a checkpoint continues bit for bit", "[char]") {
   register_char();
-  const std::string yaml =
-      "{type: char/oxidation_gasification, shrinking: constant_density, CO2_fraction: 0.5,"
-      " co2_pre_exponential: 2.2e8 1/s, co2_activation_energy: 200 kJ/mol}";
   for (const char* mode : {"constant_density", "none"}) {
-    std::string y = yaml;
-    y.replace(y.find("constant_density"), 16, mode);
+    const std::string y = co2_gasification(mode, "2.2e8");
     Rig a(constant_char(), Shape::Sphere, 5), b(constant_char(), Shape::Sphere, 5);
     for (Rig* r : {&a, &b}) {
       r->surroundings("N2", 1100.0, 1e5, 30.0);
       r->build(y, 2e-3, 1000.0);
     }
     for (int i = 0; i < 20; ++i) a.step(0.05);
-    b.heat.restore_state(a.heat.save_state());
-    b.process->restore_state(a.process->save_state());
+    b.interior.restore(a.interior.save());
     b.time = a.time;
     for (int i = 0; i < 20; ++i) {
       a.step(0.05);
@@ -351,6 +357,32 @@ TEST_CASE("char/oxidation_gasification: a checkpoint continues bit for bit", "[c
     CHECK(a.heat.radius()[0] == b.heat.radius()[0]);
     for (std::size_t i = 0; i < a.heat.cells(); ++i) CHECK(a.heat.temperature()[i] == b.heat.temperature()[i]);
     CHECK(a.probe("char_reaction_heat") == b.probe("char_reaction_heat"));
+    CHECK(a.interior.save() == b.interior.save());
+  }
+}
+
+TEST_CASE("char/oxidation_gasification: particles re-sorted, removed and added mid-run continue bit for bit",
+          "[char][host]") {
+  // Particles of different sizes and temperatures gasified in CO2 at 1100 K, each at its
+  // own pace, with and without shrinking. The char has constant properties: with
+  // temperature-dependent ones the heat step's Picard iteration, converged over the whole
+  // batch, would take as many iterations as the slowest particle of the batch needs, so a
+  // particle alone would differ in the last bits.
+  for (const char* mode : {"constant_density", "none"}) {
+    const std::string y = co2_gasification(mode, "2.2e9");
+    INFO(mode);
+    const auto make = [&](const std::vector<double>& radii, const std::vector<double>& temperatures) {
+      register_char();
+      auto rig = std::make_unique<Rig>(constant_char(), Shape::Sphere, 5, radii.size());
+      rig->surroundings("N2", 1100.0, 1e5, 30.0);
+      rig->build(y, radii, temperatures);
+      return rig;
+    };
+    const std::vector<double> radii{2e-3, 1.5e-3, 3e-3, 2.5e-3}, temperatures{1000.0, 1050.0, 1100.0, 1150.0};
+    xdem::test::check_follows_particles(make, radii, temperatures, 20, 0.1);
+    auto rig = make(radii, temperatures);  // what the run goes through: every particle converts
+    for (int k = 0; k < 40; ++k) rig->step(0.1);
+    for (std::size_t p = 0; p < 4; ++p) CHECK(rig->probe("char_conversion", p) > 0.01);
   }
 }
 
