@@ -145,7 +145,17 @@ class TungstenOxideReduction final : public particle::PoreGasProcess {
         double tot = 0.0;
         for (double m : res.moles) tot += m;
         for (std::size_t g = 0; g < G; ++g) xg[g] = tot > 0.0 ? res.moles[g] / tot : 0.0;
+      } else if (!ctx.environment.species.empty()) {
+        // the composition around this particle, as the host gives it (a CFD zone gives
+        // every particle its own); a pore species the surroundings lack is absent there
+        for (std::size_t g = 0; g < G; ++g) xg[g] = ctx.environment.mole_fraction_of(p, mech_.gas_names()[g]);
+        const double c = pinf / (kGasConstant * Tinf);
+        for (std::size_t g = 0; g < G; ++g) pore_.ambient()[p * G + g] = xg[g] * c;
       } else {
+        // A host that gives a fluid but no composition per particle (reactors/packed_bed:
+        // its bed gas reaches the particles through their pore reservoirs, and its fluid is
+        // the mixture of the inlet) is read from the fluid's own fixed composition, as
+        // before compositions were carried per particle.
         const auto* mix = dynamic_cast<const thermo::GasMixture*>(ctx.environment.fluid);
         if (!mix)
           throw SimulationError(pore_.options().component, "surroundings", "particle " + std::to_string(p), ctx.time,

@@ -8,8 +8,10 @@
 // energy equation, and the water vapour leaves through the particle's sources ("H2O",
 // positive) while hydrogen is taken up ("H2", negative mass). Gas and solids of a particle
 // are one stiff system integrated by CVODE (particle/pore_gas.hpp). The ambient gas is
-// the surroundings' composition (a gas mixture) at their temperature and pressure, or,
-// inside reactors/packed_bed, the bed gas itself. Kinetic constants are ESTIMATES (the
+// the surroundings' composition around each particle (ParticleEnvironment::species and
+// mole_fraction; from a host that gives none, the composition of its fluid, which must be
+// a gas mixture) at their temperature and pressure, or, inside reactors/packed_bed, the
+// bed gas itself (through the pore reservoirs). Kinetic constants are ESTIMATES (the
 // seed gives none): E = 100 kJ/mol, A chosen for minutes at 800 degC; give measured ones
 // under `reactions:`. Molecular diffusion only (no Knudsen term) in the pores.
 //

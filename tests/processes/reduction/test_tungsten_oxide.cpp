@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <memory>
+#include <vector>
 
 #include "core/config.hpp"
 #include "core/error.hpp"
@@ -168,27 +169,46 @@ TEST_CASE("tungsten oxide: isothermal conversion in a fixed gas follows exp(-k t
   }
 }
 
-TEST_CASE("tungsten oxide: the process conserves W, O and H in an open particle") {
-  register_once();
+namespace {
+
+// Two particles of 17.5 um at 1073 K, 4 cells.
+particle::HeatConductionBatch two_particles() {
   particle::HeatConductionBatch heat(particle::Shape::Sphere, 4, 2);
   heat.set_radius(17.5e-6);
   heat.set_temperature(1073.0);
   heat.update_outputs();
-  const auto* wo2 = &solids().get("WO2");
-  particle::ProcessBuildContext pctx{"bed", 2, 4, particle::Shape::Sphere, wo2, &gases(), &solids(), &heat};
-  const Config node = Config::parse_string(
-      "{type: reduction/tungsten_oxide, solids: {WO2: 0.98, WO2.72: 0.02}, porosity: 0.3, gases: [N2], "
-      "mass_transfer: {correlation: ranz_marshall}, darcy: true, permeability: 1e-15 m2}",
-      "test.yaml");
-  auto proc = particle::process_registry().create("reduction/tungsten_oxide", node, pctx);
-  auto& pg = dynamic_cast<particle::PoreGasProcess&>(*proc).pore_gas();
-  thermo::GasMixture gas(gases(), {{"H2", 0.98}, {"H2O", 0.01}, {"N2", 0.01}});
-  particle::ParticleEnvironment env;
+  return heat;
+}
+
+// The process from `yaml` on `heat`, of WO2 particles.
+std::unique_ptr<particle::Process> build_on(particle::HeatConductionBatch& heat, const std::string& yaml) {
+  particle::ProcessBuildContext pctx{"bed", heat.size(), heat.cells(), heat.shape(), &solids().get("WO2"),
+                                     &gases(), &solids(), &heat};
+  return particle::process_registry().create("reduction/tungsten_oxide", Config::parse_string(yaml, "test.yaml"), pctx);
+}
+
+// Both particles in `gas` at 1073 K and 1 atm, flowing at 0.05 m/s, no convective heat.
+void hydrogen_surroundings(particle::ParticleEnvironment& env, const thermo::GasMixture& gas) {
   env.temperature = {1073.0, 1073.0};
   env.pressure = {thermo::kOneAtmosphere, thermo::kOneAtmosphere};
   env.speed = {0.05, 0.05};
   env.alpha = {0.0, 0.0};
   env.fluid = &gas;
+}
+
+}  // namespace
+
+TEST_CASE("tungsten oxide: the process conserves W, O and H in an open particle") {
+  register_once();
+  auto heat = two_particles();
+  const auto* wo2 = &solids().get("WO2");
+  auto proc = build_on(heat,
+                       "{type: reduction/tungsten_oxide, solids: {WO2: 0.98, WO2.72: 0.02}, porosity: 0.3, gases: [N2], "
+                       "mass_transfer: {correlation: ranz_marshall}, darcy: true, permeability: 1e-15 m2}");
+  auto& pg = dynamic_cast<particle::PoreGasProcess&>(*proc).pore_gas();
+  thermo::GasMixture gas(gases(), {{"H2", 0.98}, {"H2O", 0.01}, {"N2", 0.01}});
+  particle::ParticleEnvironment env;
+  hydrogen_surroundings(env, gas);
   particle::ReleasedSources released;
   released.reset(2);
   std::map<std::string, double> total;
@@ -234,6 +254,42 @@ TEST_CASE("tungsten oxide: the process conserves W, O and H in an open particle"
   // released mass (both particles): water out, hydrogen in
   CHECK(released.total_mass("H2O") > 0.0);
   CHECK(released.total_mass("H2") < 0.0);
+}
+
+TEST_CASE("tungsten oxide: the gas composition is read per particle from the surroundings") {
+  register_once();
+  // Two particles for 10 steps of 20 s in the surroundings `env`; their conversions.
+  thermo::GasMixture gas(gases(), {{"H2", 0.98}, {"H2O", 0.01}, {"N2", 0.01}});
+  auto run = [&](particle::ParticleEnvironment env) {
+    auto heat = two_particles();
+    const auto* wo2 = &solids().get("WO2");
+    auto proc = build_on(heat, "{type: reduction/tungsten_oxide, solids: {WO2: 1}, gases: [N2]}");
+    hydrogen_surroundings(env, gas);
+    particle::ReleasedSources released;
+    for (int k = 0; k < 10; ++k) {
+      released.reset(2);
+      particle::ProcessContext ctx{heat, *wo2, env, released, 20.0 * k};
+      proc->before_heat_step(ctx, 20.0);
+    }
+    return std::vector<double>{proc->probe("conversion", 0), proc->probe("conversion", 1)};
+  };
+  // without a composition per particle (reactors/packed_bed): the fluid's own
+  const auto from_fluid = run({});
+  REQUIRE(from_fluid[0] > 0.01);
+  CHECK(from_fluid[1] == from_fluid[0]);
+  // the same composition given per particle: bit for bit the same
+  particle::ParticleEnvironment same;
+  same.species = gas.species_names();
+  for (int p = 0; p < 2; ++p)
+    same.mole_fraction.insert(same.mole_fraction.end(), gas.mole_fractions().begin(), gas.mole_fractions().end());
+  CHECK(run(same) == from_fluid);
+  // particle 1 in nitrogen (the fluid, still the hydrogen mixture, is not read): no reduction
+  particle::ParticleEnvironment apart;
+  apart.species = {"H2", "H2O", "N2"};
+  apart.mole_fraction = {0.98, 0.01, 0.01, 0.0, 0.0, 1.0};
+  const auto per_particle = run(apart);
+  CHECK(per_particle[0] == from_fluid[0]);
+  CHECK(per_particle[1] == 0.0);
 }
 
 TEST_CASE("tungsten oxide: bad input is rejected with a located message") {
