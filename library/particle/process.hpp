@@ -3,8 +3,15 @@
 // name (`melting/enthalpy`, `drying/thermal`); a particle component lists the processes of
 // its particles and drives them around each implicit heat step of its batch
 // (heat_conduction.hpp). Processes act on the WHOLE batch in one call (no per-cell virtual
-// calls) and own their state (per cell or per particle arrays they allocate at
-// construction). The hooks, in the order the host calls them every step:
+// calls). Their per-particle state (per cell or per particle) lives in the host's
+// InteriorState (interior_state.hpp): declared once at construction through
+// ProcessBuildContext::state, read through its id at every hook (the arrays move when
+// particles come, go or are re-sorted), a particle not seen before set up at its first
+// hook; such a process says so with follows_particles(). A process that still keeps
+// per-particle arrays of its own (follows_particles() false: reduction/tungsten_oxide with
+// its pore gas) checkpoints them through save_state()/restore_state(), and its host refuses
+// append() and select(). Scratch sized to the batch at each hook is the process's own. The
+// hooks, in the order the host calls them every step:
 //   adjust_properties()  rho*cp and k of each cell (e.g. moisture adds water's heat capacity)
 //   before_heat_step()   volumetric sources Q' added into heat.heat_source() [W/m3]
 //   (the host solves the heat step)
@@ -88,7 +95,9 @@ class Process {
   // volume-mean moisture), optional.
   virtual std::vector<std::pair<std::string, std::vector<double>>> particle_fields() const { return {}; }
 
-  // Complete state as a flat vector, for checkpoints (restore_state of it continues bit-for-bit).
+  // State the process keeps of its own (not in the host's InteriorState) as a flat vector,
+  // for checkpoints (restore_state of it continues bit-for-bit); none for a process whose
+  // state all lives in the host's (follows_particles()), which the host checkpoints.
   virtual std::vector<double> save_state() const { return {}; }
   virtual void restore_state(const std::vector<double>& /*state*/) {}
 

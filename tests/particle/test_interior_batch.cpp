@@ -4,6 +4,10 @@
 #include <catch2/catch.hpp>
 
 #include <cstring>
+#include <memory>
+#include <span>
+#include <utility>
+#include <vector>
 
 #include "particle/interior_batch.hpp"
 #include "particle/interior_state.hpp"
@@ -45,7 +49,37 @@ bool same_particle(const InteriorBatch& a, std::size_t p, const InteriorBatch& b
          same_bits(a.heat().surface_temperature()[p], b.heat().surface_temperature()[q]);
 }
 
+// Records the source in cell 0 that its before_heat_step() finds, and adds its own there.
+struct SourceWitness : Process {
+  double seen = -1.0;
+  void before_heat_step(ProcessContext& ctx, double) override {
+    seen = ctx.heat.heat_source()[0];
+    ctx.heat.heat_source()[0] += 1e5;
+  }
+  bool follows_particles() const override { return true; }
+};
+
 }  // namespace
+
+TEST_CASE("interior host: its own volumetric sources come after the zeroing, before the processes'", "[particle][host]") {
+  InteriorBatch b(Shape::Sphere, 5, 2, wood());
+  set_up(b);
+  auto& witness = static_cast<SourceWitness&>(b.add_process(std::make_unique<SourceWitness>()));
+  std::vector<std::pair<double, double>> calls;
+  b.set_volumetric_sources([&](double t, double dt, std::span<double> Q) {
+    calls.emplace_back(t, dt);
+    for (double q : Q) REQUIRE(q == 0.0);  // zeroed, the process's source of the last step too
+    Q[0] = 2e5;
+  });
+  b.step(0.0, 0.1);
+  b.step(0.1, 0.1);
+  CHECK(calls == std::vector<std::pair<double, double>>{{0.0, 0.1}, {0.1, 0.1}});
+  CHECK(witness.seen == 2e5);
+  CHECK(b.heat().heat_source()[0] == 3e5);  // both went into the heat step
+  b.set_volumetric_sources({});
+  b.step(0.2, 0.1);
+  CHECK(witness.seen == 0.0);
+}
 
 TEST_CASE("interior state: fields follow their particles through append and select", "[particle][host]") {
   InteriorState s(3, 2);
