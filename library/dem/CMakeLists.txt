@@ -13,6 +13,7 @@ add_library(xdem_dem STATIC
   system.cpp
   integration.cpp
   contact_graph.cpp
+  system_rebuild.cpp
   contact_forces.cpp
   diagnostics.cpp
   system_checkpoint.cpp

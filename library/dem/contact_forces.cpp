@@ -67,10 +67,12 @@ void System::partition() {
   row_begin_.assign(static_cast<std::size_t>(threads_) + 1, n);
   row_begin_[0] = 0;
   // Balance rows by work: pairs, wall contacts and the particle itself.
+  const auto off = graph_.pair_offsets();
+  const auto woff = graph_.wall_offsets();
   std::vector<double>& prefix = prefix_;
   prefix.assign(n + 1, 0.0);
   for (std::size_t i = 0; i < n; ++i) {
-    const double work = 2.0 + (pairs_.offsets[i + 1] - pairs_.offsets[i]) + 2.0 * (wall_offsets_[i + 1] - wall_offsets_[i]);
+    const double work = 2.0 + (off[i + 1] - off[i]) + 2.0 * (woff[i + 1] - woff[i]);
     prefix[i + 1] = prefix[i] + work;
   }
   std::size_t i = 0;
@@ -114,15 +116,16 @@ void System::force_loop(bool advance_history, bool loads_set) {
   const double* inertia = store_.inertia().data();
   const std::int32_t* mat = store_.material().data();
   const std::int64_t* id = store_.id().data();
-  const std::uint32_t* off = pairs_.offsets.data();
-  const std::uint32_t* partner = pairs_.partners.data();
+  // The graph's arrays as raw pointers, taken once: the loops index them per contact.
+  const std::uint32_t* off = graph_.pair_offsets().data();
+  const std::uint32_t* partner = graph_.partners().data();
   const PackedSphere* xr = packed_.data();
-  double* hist = pair_hist_.data();
-  std::uint8_t* touch = pair_touch_.data();
-  std::uint8_t* wtouch = wall_touch_.data();
-  const std::uint32_t* woff = wall_offsets_.data();
-  const WallContact* wc = wall_contacts_.data();
-  double* whist = wall_hist_.data();
+  double* hist = graph_.pair_history().data();
+  std::uint8_t* touch = graph_.pair_touching().data();
+  std::uint8_t* wtouch = graph_.wall_touching().data();
+  const std::uint32_t* woff = graph_.wall_offsets().data();
+  const ContactGraph::WallContact* wc = graph_.wall_contacts().data();
+  double* whist = graph_.wall_history().data();
   const PairCoefficients* table = model_.table();
   const std::size_t nm = model_.materials();
   const ContactSettings& cs = model_.settings();
@@ -287,7 +290,7 @@ void System::force_loop(bool advance_history, bool loads_set) {
       }
       WallProximity p;
       for (std::uint32_t k = woff[i]; k < woff[i + 1]; ++k) {
-        const WallContact& c = wc[k];
+        const ContactGraph::WallContact& c = wc[k];
         const Wall& wall = *walls_[c.wall];
         double* h = whist + static_cast<std::size_t>(k) * S;
         const bool near = wall.nearest(c.element, xi, p);

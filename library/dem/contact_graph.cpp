@@ -1,50 +1,121 @@
-// dem::System: the contact graph, i.e. the neighbour lists of particle pairs and particle-wall
-// contacts with the history and named fields each contact carries, rebuilt from the cell
-// grid and carried across rebuilds, re-sorting and restarts by particle ids.
-#include <omp.h>
+// dem::ContactGraph (contact_graph.hpp): the lists by index, their values keyed by ids
+// across rebuilds and checkpoints.
+#include "dem/contact_graph.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <numbers>
-#include <sstream>
 #include <stdexcept>
 #include <utility>
 
 #include "core/error.hpp"
-#include "core/log.hpp"
-#include "dem/system.hpp"
 #include "dem/system_internal.hpp"
 
 namespace xdem::dem {
 using namespace detail;
 
-double System::wall_displacement() const {
-  if (walls_.empty()) return 0.0;
-  const Vec3 lo = grid_.lower(), hi = grid_.upper();
-  double d = 0.0;
-  for (const auto& w : walls_)
-    if (w->motion().moving()) d = std::max(d, w->displacement_bound(t_ref_, time_, lo, hi));
-  return d;
+namespace {
+
+// A keyed table in a checkpoint group: first and second key halves and the key-major
+// values, sorted by key (the file does not depend on hashing, list order or threads).
+void write_table(StateWriter& out, const std::string& name, const HistoryTable& table) {
+  std::vector<std::uint64_t> keys;
+  std::vector<double> values;
+  table.sorted(keys, values);
+  std::vector<std::int64_t> a(keys.size()), b(keys.size());
+  for (std::size_t k = 0; k < keys.size(); ++k) {
+    a[k] = key_first(keys[k]);
+    b[k] = key_second(keys[k]);
+  }
+  out.write(name + "/first", a);
+  out.write(name + "/second", b);
+  out.write(name + "/values", values);
 }
 
-// ------------------------------------------------------------------ neighbour lists
+void read_table(const StateReader& in, const std::string& name, std::size_t stride, HistoryTable& table) {
+  const auto a = in.read_ints(name + "/first");
+  const auto b = in.read_ints(name + "/second");
+  const auto values = in.read_doubles(name + "/values");
+  if (a.size() != b.size() || values.size() != a.size() * stride)
+    throw InputError(SourceLocation{in.path(), 0, 0}, "checkpoint table '" + name + "' is malformed");
+  table.reset(stride, a.size());
+  for (std::size_t e = 0; e < a.size(); ++e) {
+    const std::uint64_t key = (static_cast<std::uint64_t>(a[e]) << 32) | static_cast<std::uint64_t>(b[e]);
+    table.insert(key, values.data() + e * stride);
+  }
+}
 
-void System::collect_history(HistoryTable& pair_table, HistoryTable& wall_table) const {
-  const std::size_t s = model_.history_size();
+}  // namespace
+
+void ContactGraph::add_wall(std::size_t elements) {
+  if (wall_elements_ + elements > std::numeric_limits<std::uint32_t>::max())
+    throw std::invalid_argument("too many wall elements (wall contact keys number them in 32 bits)");
+  wall_base_.push_back(static_cast<std::uint32_t>(wall_elements_));
+  wall_elements_ += elements;
+}
+
+// ------------------------------------------------------------------ lookups by index
+
+std::span<const double> ContactGraph::pair_history(std::uint32_t a, std::uint32_t b) const {
+  const std::size_t s = history_size_;
+  for (const auto& [i, j] : {std::pair{a, b}, std::pair{b, a}}) {
+    if (i >= pairs_.rows()) continue;
+    for (std::uint32_t k = pairs_.offsets[i]; k < pairs_.offsets[i + 1]; ++k)
+      if (pairs_.partners[k] == j) return {pair_hist_.data() + k * s, s};
+  }
+  return {};
+}
+
+std::span<const double> ContactGraph::wall_history(std::uint32_t i, std::size_t wall, std::size_t element) const {
+  const std::size_t s = history_size_;
+  if (std::size_t{i} + 1 >= wall_offsets_.size()) return {};
+  for (std::uint32_t k = wall_offsets_[i]; k < wall_offsets_[i + 1]; ++k)
+    if (wall_contacts_[k].wall == wall && wall_contacts_[k].element == element) return {wall_hist_.data() + k * s, s};
+  return {};
+}
+
+// ------------------------------------------------------------------ fields
+
+ContactGraph::FieldId ContactGraph::add_field(const std::string& name, std::size_t components) {
+  if (components == 0) throw std::invalid_argument("contact field '" + name + "' needs at least one component");
+  if (auto f = find_field(name)) {
+    if (fields_[f->index].components != components)
+      throw std::invalid_argument("contact field '" + name + "' exists with " +
+                                  std::to_string(fields_[f->index].components) + " components, not " +
+                                  std::to_string(components));
+    return *f;
+  }
+  Field field;
+  field.name = name;
+  field.components = components;
+  field.values.assign(pairs_.pairs() * components, 0.0);
+  fields_.push_back(std::move(field));
+  return FieldId{fields_.size() - 1};
+}
+
+std::optional<ContactGraph::FieldId> ContactGraph::find_field(const std::string& name) const {
+  for (std::size_t k = 0; k < fields_.size(); ++k)
+    if (fields_[k].name == name) return FieldId{k};
+  return std::nullopt;
+}
+
+// ------------------------------------------------------------------ keyed by ids
+
+void ContactGraph::key_history(std::span<const std::int64_t> id, HistoryTable& pair_table,
+                               HistoryTable& wall_table) const {
+  const std::size_t s = history_size_;
   std::size_t touching = 0, wall_touching = 0;
   for (std::uint8_t t : pair_touch_) touching += t;
   for (std::uint8_t t : wall_touch_) wall_touching += t;
   pair_table.reset(s, touching);
   wall_table.reset(s, wall_touching);
   if (s == 0) return;
-  const auto id = store_.id();
-  const std::size_t rows = std::min(pairs_.rows(), store_.size());
+  const std::size_t rows = std::min(pairs_.rows(), id.size());
   for (std::size_t i = 0; i < rows; ++i)
     for (std::uint32_t k = pairs_.offsets[i]; k < pairs_.offsets[i + 1]; ++k)
       if (pair_touch_[k] && any_nonzero(&pair_hist_[k * s], s))
         pair_table.insert(pair_key(id[i], id[pairs_.partners[k]]), &pair_hist_[k * s]);
-  const std::size_t wrows = wall_offsets_.empty() ? 0 : std::min(wall_offsets_.size() - 1, store_.size());
+  const std::size_t wrows = wall_offsets_.empty() ? 0 : std::min(wall_offsets_.size() - 1, id.size());
   for (std::size_t i = 0; i < wrows; ++i)
     for (std::uint32_t k = wall_offsets_[i]; k < wall_offsets_[i + 1]; ++k)
       if (wall_touch_[k] && any_nonzero(&wall_hist_[k * s], s)) {
@@ -53,13 +124,26 @@ void System::collect_history(HistoryTable& pair_table, HistoryTable& wall_table)
       }
 }
 
-void System::apply_history(const HistoryTable& pair_table, const HistoryTable& wall_table, bool only_touching) {
-  const std::size_t s = model_.history_size();
-  if (s == 0) return;
-  const auto id = store_.id();
-  const auto x = store_.position();
-  const auto r = store_.radius();
-  if (pair_table.size() > 0)
+void ContactGraph::key_field(const Field& field, std::span<const std::int64_t> id, HistoryTable& table) const {
+  const std::size_t c = field.components;
+  std::size_t used = 0;
+  for (std::size_t k = 0; k * c < field.values.size(); ++k) used += any_nonzero(&field.values[k * c], c) ? 1 : 0;
+  table.reset(c, used);
+  if (used == 0 || field.values.size() != pairs_.pairs() * c) return;
+  for (std::size_t i = 0; i < std::min(pairs_.rows(), id.size()); ++i)
+    for (std::uint32_t k = pairs_.offsets[i]; k < pairs_.offsets[i + 1]; ++k)
+      if (any_nonzero(&field.values[k * c], c)) table.insert(pair_key(id[i], id[pairs_.partners[k]]), &field.values[k * c]);
+}
+
+void ContactGraph::collect_by_ids(std::span<const std::int64_t> id) {
+  key_history(id, pair_table_, wall_table_);
+  for (auto& field : fields_) key_field(field, id, field.carried);
+}
+
+void ContactGraph::apply_by_ids(std::span<const std::int64_t> id, std::span<const Vec3> x,
+                                std::span<const double> r, bool only_touching) {
+  const std::size_t s = history_size_;
+  if (s > 0 && pair_table_.size() > 0)
     for (std::size_t i = 0; i < pairs_.rows(); ++i)
       for (std::uint32_t k = pairs_.offsets[i]; k < pairs_.offsets[i + 1]; ++k) {
         const std::uint32_t j = pairs_.partners[k];
@@ -67,64 +151,21 @@ void System::apply_history(const HistoryTable& pair_table, const HistoryTable& w
           const double reach = r[i] + r[j];
           if (norm2(x[i] - x[j]) >= reach * reach) continue;
         }
-        if (const double* h = pair_table.find(pair_key(id[i], id[j]))) {
+        if (const double* h = pair_table_.find(pair_key(id[i], id[j]))) {
           std::copy(h, h + s, &pair_hist_[k * s]);
           pair_touch_[k] = 1;
         }
       }
-  if (wall_table.size() > 0)
+  if (s > 0 && wall_table_.size() > 0)
     for (std::size_t i = 0; i + 1 < wall_offsets_.size(); ++i)
       for (std::uint32_t k = wall_offsets_[i]; k < wall_offsets_[i + 1]; ++k) {
         const auto& c = wall_contacts_[k];
-        if (const double* h = wall_table.find(wall_key(id[i], element_base(c.wall) + c.element))) {
+        if (const double* h = wall_table_.find(wall_key(id[i], element_base(c.wall) + c.element))) {
           std::copy(h, h + s, &wall_hist_[k * s]);
           wall_touch_[k] = 1;
         }
       }
-}
-
-System::ContactFieldId System::add_contact_field(const std::string& name, std::size_t components) {
-  if (components == 0) throw std::invalid_argument("contact field '" + name + "' needs at least one component");
-  if (auto f = find_contact_field(name)) {
-    if (contact_fields_[f->index].components != components)
-      throw std::invalid_argument("contact field '" + name + "' exists with " +
-                                  std::to_string(contact_fields_[f->index].components) + " components, not " +
-                                  std::to_string(components));
-    return *f;
-  }
-  ContactField field;
-  field.name = name;
-  field.components = components;
-  field.values.assign(pairs_.pairs() * components, 0.0);
-  contact_fields_.push_back(std::move(field));
-  return ContactFieldId{contact_fields_.size() - 1};
-}
-
-std::optional<System::ContactFieldId> System::find_contact_field(const std::string& name) const {
-  for (std::size_t k = 0; k < contact_fields_.size(); ++k)
-    if (contact_fields_[k].name == name) return ContactFieldId{k};
-  return std::nullopt;
-}
-
-void System::field_table(const ContactField& field, HistoryTable& table) const {
-  const auto id = store_.id();
-  const std::size_t c = field.components;
-  std::size_t used = 0;
-  for (std::size_t k = 0; k * c < field.values.size(); ++k) used += any_nonzero(&field.values[k * c], c) ? 1 : 0;
-  table.reset(c, used);
-  if (used == 0 || field.values.size() != pairs_.pairs() * c) return;
-  for (std::size_t i = 0; i < std::min(pairs_.rows(), store_.size()); ++i)
-    for (std::uint32_t k = pairs_.offsets[i]; k < pairs_.offsets[i + 1]; ++k)
-      if (any_nonzero(&field.values[k * c], c)) table.insert(pair_key(id[i], id[pairs_.partners[k]]), &field.values[k * c]);
-}
-
-void System::collect_contact_fields() {
-  for (auto& field : contact_fields_) field_table(field, field.carried);
-}
-
-void System::apply_contact_fields() {
-  const auto id = store_.id();
-  for (auto& field : contact_fields_) {
+  for (auto& field : fields_) {
     const std::size_t c = field.components;
     field.values.assign(pairs_.pairs() * c, 0.0);
     if (field.carried.size() == 0) continue;
@@ -135,18 +176,15 @@ void System::apply_contact_fields() {
   }
 }
 
-void System::build_lists(std::span<const Vec3> x, bool bin) {
-  const auto r = store_.radius();
-  const std::size_t n = store_.size();
+// ------------------------------------------------------------------ building
+
+void ContactGraph::build(const CellGrid& grid, std::span<const Vec3> x, std::span<const double> r, double skin,
+                         int threads, std::span<const std::unique_ptr<Wall>> walls) {
+  const std::size_t n = x.size();
   double rmax = 0.0;
   for (double ri : r) rmax = std::max(rmax, ri);
-  // The default skin follows the particles, so it is fixed at the first build that has some.
-  if (skin_ == 0.0) skin_ = settings_.skin > 0.0 ? settings_.skin : 0.2 * rmax;
-  const double skin = skin_ > 0.0 ? skin_ : 1e-3;  // no particles yet: any positive value will do
-  const int threads = wanted_threads(n);
-  if (bin) grid_.build(x, 2.0 * rmax + skin);
-  grid_.pairs(x, r, skin, pairs_, threads);
-  const std::size_t s = model_.history_size();
+  grid.pairs(x, r, skin, pairs_, threads);
+  const std::size_t s = history_size_;
   pair_hist_.assign(pairs_.pairs() * s, 0.0);
   pair_touch_.assign(pairs_.pairs(), 0);
 
@@ -157,8 +195,8 @@ void System::build_lists(std::span<const Vec3> x, bool bin) {
   found.clear();
   std::vector<std::uint32_t>& near = wall_near_;
   WallProximity p;
-  for (std::size_t wi = 0; wi < walls_.size(); ++wi) {
-    const Wall& w = *walls_[wi];
+  for (std::size_t wi = 0; wi < walls.size(); ++wi) {
+    const Wall& w = *walls[wi];
     for (std::size_t e = 0; e < w.elements(); ++e) {
       Vec3 lo, hi;
       w.bounds_local(e, lo, hi);
@@ -178,7 +216,7 @@ void System::build_lists(std::span<const Vec3> x, bool bin) {
         lo = {-inf, -inf, -inf};
         hi = {inf, inf, inf};
       }
-      grid_.particles_near_box(lo, hi, rmax + skin, near);
+      grid.particles_near_box(lo, hi, rmax + skin, near);
       for (std::uint32_t i : near) {
         if (!w.nearest(e, x[i], p)) continue;
         if (p.distance < r[i] + skin && p.distance > -r[i] - skin) {
@@ -196,66 +234,48 @@ void System::build_lists(std::span<const Vec3> x, bool bin) {
   wall_touch_.assign(wall_contacts_.size(), 0);
 }
 
-void System::rebuild(bool allow_changes) {
-  const auto t0 = Clock::now();
-  HistoryTable& pair_table = pair_table_;
-  HistoryTable& wall_table = wall_table_;
-  collect_history(pair_table, wall_table);
-  collect_contact_fields();
-  bool sorted = false;
-  if (allow_changes) {
-    remove_lost();
-    ++builds_since_sort_;
-    const bool sort = settings_.sort_every > 0 && (times_.builds == 0 || builds_since_sort_ >= settings_.sort_every);
-    if (sort && store_.size() > 1) {
-      double rmax = 0.0;
-      for (double ri : store_.radius()) rmax = std::max(rmax, ri);
-      const double sk = skin_ > 0.0 ? skin_ : (settings_.skin > 0.0 ? settings_.skin : 0.2 * rmax);
-      grid_.build(store_.position(), 2.0 * rmax + sk);
-      const auto& order = grid_.curve_order();
-      store_.permute(order);
-      grid_.reorder(order);
-      builds_since_sort_ = 0;
-      ++times_.sorts;
-      sorted = true;
-    }
+// ------------------------------------------------------------------ checkpoints
+
+void ContactGraph::save(StateWriter& out, const std::string& group, std::span<const std::int64_t> id) const {
+  const std::string g = group + "/";
+  HistoryTable pt, wt;
+  key_history(id, pt, wt);
+  write_table(out, g + "pair_history", pt);
+  write_table(out, g + "wall_history", wt);
+  out.write_int(g + "history_size", static_cast<std::int64_t>(history_size_));
+  for (const auto& field : fields_) {
+    HistoryTable table;
+    key_field(field, id, table);
+    const std::string fg = g + "contact_fields/" + field.name;
+    out.write_int(fg + "/components", static_cast<std::int64_t>(field.components));
+    write_table(out, fg, table);
   }
-  build_lists(store_.position(), !sorted);
-  x_ref_.assign(store_.position().begin(), store_.position().end());
-  pack();
-  t_ref_ = time_;
-  apply_history(pair_table, wall_table, true);
-  apply_contact_fields();
-  partition();
-  ++times_.builds;
-  times_.neighbour += seconds_since(t0);
 }
 
-void System::pack() {
-  const auto x = store_.position();
-  const auto r = store_.radius();
-  packed_.resize(x.size());
-  for (std::size_t i = 0; i < x.size(); ++i) packed_[i] = PackedSphere{x[i].x, x[i].y, x[i].z, r[i]};
-}
-
-std::vector<double> System::pair_history(std::int64_t id_a, std::int64_t id_b) const {
-  const std::size_t s = model_.history_size();
-  const auto ia = store_.find(id_a), ib = store_.find(id_b);
-  if (!ia || !ib || pairs_.rows() != store_.size()) return {};
-  for (const auto& [i, j] : {std::pair{*ia, *ib}, std::pair{*ib, *ia}})
-    for (std::uint32_t k = pairs_.offsets[i]; k < pairs_.offsets[i + 1]; ++k)
-      if (pairs_.partners[k] == j) return std::vector<double>(&pair_hist_[k * s], &pair_hist_[k * s] + s);
-  return {};
-}
-
-std::vector<double> System::wall_history(std::int64_t id, std::size_t wall, std::size_t element) const {
-  const std::size_t s = model_.history_size();
-  const auto i = store_.find(id);
-  if (!i || wall_offsets_.size() != store_.size() + 1) return {};
-  for (std::uint32_t k = wall_offsets_[*i]; k < wall_offsets_[*i + 1]; ++k)
-    if (wall_contacts_[k].wall == wall && wall_contacts_[k].element == element)
-      return std::vector<double>(&wall_hist_[k * s], &wall_hist_[k * s] + s);
-  return {};
+void ContactGraph::read(const StateReader& in, const std::string& group, const std::string& model) {
+  const std::string g = group + "/";
+  const SourceLocation where{in.path(), 0, 0};
+  const auto s = static_cast<std::size_t>(in.read_int(g + "history_size"));
+  if (s != history_size_)
+    throw InputError(where, "the checkpoint's contact model keeps " + std::to_string(s) +
+                                " history values per contact, this flowsheet's " + model + " keeps " +
+                                std::to_string(history_size_));
+  read_table(in, g + "pair_history", s, pair_table_);
+  read_table(in, g + "wall_history", s, wall_table_);
+  const auto stored_fields = in.has(g + "contact_fields") ? in.children(g + "contact_fields") : std::vector<std::string>{};
+  for (const auto& name : stored_fields)
+    if (!find_field(name))
+      throw InputError(where, "the checkpoint holds the contact field '" + name +
+                                  "', which no module of this flowsheet uses");
+  for (auto& field : fields_) {
+    const std::string fg = g + "contact_fields/" + field.name;
+    if (!in.has(fg)) throw InputError(where, "checkpoint lacks the contact field '" + field.name + "'");
+    const auto c = static_cast<std::size_t>(in.read_int(fg + "/components"));
+    if (c != field.components)
+      throw InputError(where, "checkpoint contact field '" + field.name + "' has " + std::to_string(c) +
+                                  " components, this flowsheet's " + std::to_string(field.components));
+    read_table(in, fg, c, field.carried);
+  }
 }
 
 }  // namespace xdem::dem

@@ -83,12 +83,14 @@ double System::potential_energy() const {
 std::vector<int> System::coordination_numbers() const {
   const std::size_t n = store_.size();
   std::vector<int> c(n, 0);
-  if (pairs_.rows() != n || wall_offsets_.size() != n + 1) return c;
+  const auto off = graph_.pair_offsets(), partner = graph_.partners(), woff = graph_.wall_offsets();
+  const auto contacts = graph_.wall_contacts();
+  if (graph_.rows() != n || woff.size() != n + 1) return c;
   const auto x = store_.position();
   const auto r = store_.radius();
   for (std::size_t i = 0; i < n; ++i)
-    for (std::uint32_t k = pairs_.offsets[i]; k < pairs_.offsets[i + 1]; ++k) {
-      const std::uint32_t j = pairs_.partners[k];
+    for (std::uint32_t k = off[i]; k < off[i + 1]; ++k) {
+      const std::uint32_t j = partner[k];
       const double reach = r[i] + r[j];
       if (norm2(x[i] - x[j]) < reach * reach) {
         ++c[i];
@@ -97,8 +99,8 @@ std::vector<int> System::coordination_numbers() const {
     }
   WallProximity p;
   for (std::size_t i = 0; i < n; ++i)
-    for (std::uint32_t k = wall_offsets_[i]; k < wall_offsets_[i + 1]; ++k) {
-      const auto& wc = wall_contacts_[k];
+    for (std::uint32_t k = woff[i]; k < woff[i + 1]; ++k) {
+      const auto& wc = contacts[k];
       if (walls_[wc.wall]->nearest(wc.element, x[i], p) && p.distance < r[i] && p.distance > -r[i]) ++c[i];
     }
   return c;

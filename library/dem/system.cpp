@@ -19,7 +19,10 @@ namespace xdem::dem {
 using namespace detail;
 
 System::System(MaterialTable materials, ContactSettings contact, SystemSettings settings)
-    : materials_(std::move(materials)), model_(contact, materials_), settings_(std::move(settings)) {
+    : materials_(std::move(materials)),
+      model_(contact, materials_),
+      settings_(std::move(settings)),
+      graph_(model_.history_size()) {
   if (materials_.size() == 0) throw std::invalid_argument("a DEM system needs at least one material");
   set_time_step(settings_.time_step);
   if (settings_.skin < 0.0) throw std::invalid_argument("the neighbour skin must not be negative");
@@ -52,11 +55,9 @@ std::size_t System::add_wall(std::unique_ptr<Wall> wall) {
   if (!wall) throw std::invalid_argument("null wall");
   if (wall->material < 0 || static_cast<std::size_t>(wall->material) >= materials_.size())
     throw std::invalid_argument("wall material index out of range");
-  const std::uint32_t base =
-      walls_.empty() ? 0u : wall_base_.back() + static_cast<std::uint32_t>(walls_.back()->elements());
+  graph_.add_wall(wall->elements());
   wall->move_to(time_);
   walls_.push_back(std::move(wall));
-  wall_base_.push_back(base);
   forces_valid_ = false;
   return walls_.size() - 1;
 }

@@ -21,9 +21,10 @@
 // box are removed at the next neighbour build, counted, logged with id, position and
 // time, and kept in lost_particles().
 //
-// The implementation is split by concern: system.cpp (building), integration.cpp,
-// contact_graph.cpp (neighbour lists with their history and contact fields),
-// contact_forces.cpp, diagnostics.cpp and system_checkpoint.cpp.
+// The contact graph (the lists with their history and contact fields) is a
+// dem::ContactGraph (contact_graph.hpp); the engine's implementation is split by concern:
+// system.cpp (building), integration.cpp, system_rebuild.cpp (when and how the graph is
+// rebuilt), contact_forces.cpp, diagnostics.cpp and system_checkpoint.cpp.
 //
 // This is the library behind `particles/bed` (components/particles/bed), where a user writes
 //   time_step: 1e-5 s
@@ -43,7 +44,7 @@
 #include <vector>
 
 #include "core/state_archive.hpp"
-#include "dem/contact_history.hpp"
+#include "dem/contact_graph.hpp"
 #include "dem/contact_model.hpp"
 #include "dem/material.hpp"
 #include "dem/neighbour_search.hpp"
@@ -171,30 +172,33 @@ class System {
   TimeStepReport time_step_report() const;
   const StageTimes& stage_times() const { return times_; }
   const ContactStatistics& contact_statistics() const { return stats_; }
-  std::size_t neighbour_pairs() const { return pairs_.pairs(); }
+  std::size_t neighbour_pairs() const { return graph_.pairs().pairs(); }
 
   // When on, every force evaluation records the contacts in touch (records()).
   void record_contacts(bool on) { record_ = on; }
   const std::vector<ContactRecord>& records() const { return records_; }
 
+  // The lists of the last build with their history and fields (contact_graph.hpp).
+  const ContactGraph& contact_graph() const { return graph_; }
+
   // ---- named per-contact fields of particle pairs, for the modules built on the engine
   // (coupling: liquid bridges; thermal: heat flow per contact). A field holds `components`
   // values per entry of the neighbour list (pair_list(): row i = particle i in storage
-  // order, its partners j > i in the half list). The engine carries the values with their
+  // order, its partners in the half list). The engine carries the values with their
   // pair, keyed by the particles' ids, through list rebuilds, re-sorting along the curve
   // and checkpoints, as long as the pair stays in the list (centres closer than the sum
   // of the radii plus the skin); a pair that leaves it, or whose values are all zero, is
   // forgotten. Adding a field that exists with the same number of components returns it
   // (two modules may share one). Fields must be added before restore().
-  struct ContactFieldId {
-    std::size_t index = 0;
-  };
-  ContactFieldId add_contact_field(const std::string& name, std::size_t components);
-  std::optional<ContactFieldId> find_contact_field(const std::string& name) const;
-  std::span<double> contact_field(ContactFieldId f) { return contact_fields_.at(f.index).values; }
-  std::span<const double> contact_field(ContactFieldId f) const { return contact_fields_.at(f.index).values; }
-  std::size_t contact_field_components(ContactFieldId f) const { return contact_fields_.at(f.index).components; }
-  const PairList& pair_list() const { return pairs_; }
+  using ContactFieldId = ContactGraph::FieldId;
+  ContactFieldId add_contact_field(const std::string& name, std::size_t components) {
+    return graph_.add_field(name, components);
+  }
+  std::optional<ContactFieldId> find_contact_field(const std::string& name) const { return graph_.find_field(name); }
+  std::span<double> contact_field(ContactFieldId f) { return graph_.field(f); }
+  std::span<const double> contact_field(ContactFieldId f) const { return graph_.field(f); }
+  std::size_t contact_field_components(ContactFieldId f) const { return graph_.field_components(f); }
+  const PairList& pair_list() const { return graph_.pairs(); }
 
   // The contact history of a particle pair or a particle-wall contact by ids (tests).
   std::vector<double> pair_history(std::int64_t id_a, std::int64_t id_b) const;
@@ -205,22 +209,11 @@ class System {
   void restore(const StateReader& in, const std::string& group);
 
  private:
-  struct WallContact {
-    std::uint32_t wall;
-    std::uint32_t element;
-  };
   struct Dispatch;
 
   void prepare();  // first evaluation: lists and forces without advancing history
   void rebuild(bool allow_changes);
   void build_lists(std::span<const Vec3> x, bool bin);  // bin: (re)build the cell grid first
-  void collect_history(HistoryTable& pairs, HistoryTable& walls) const;
-  // The contact fields by pair key into their tables, and back onto the current list.
-  struct ContactField;
-  void field_table(const ContactField& field, HistoryTable& table) const;
-  void collect_contact_fields();
-  void apply_contact_fields();
-  void apply_history(const HistoryTable& pairs, const HistoryTable& walls, bool only_touching);
   void remove_lost();
   void partition();
   // loads_set: the integration pass has already put gravity and the external loads into
@@ -230,34 +223,21 @@ class System {
   void force_loop(bool advance_history, bool loads_set);
   double wall_displacement() const;
   void check_finite() const;
-  std::uint32_t element_base(std::size_t wall) const { return wall_base_[wall]; }
 
   MaterialTable materials_;
   ContactModel model_;
   SystemSettings settings_;
   ParticleStore store_;
   std::vector<std::unique_ptr<Wall>> walls_;
-  std::vector<std::uint32_t> wall_base_;  // first history element of each wall
 
   double time_ = 0.0;
   long steps_ = 0;
   double skin_ = 0.0;
   bool forces_valid_ = false;
 
-  // Neighbour lists with their contact history (stride = model_.history_size()).
+  // The cell grid the lists are built from, and the lists with their contact history.
   CellGrid grid_;
-  PairList pairs_;
-  std::vector<double> pair_hist_;
-  std::vector<std::uint8_t> pair_touch_;  // contact closed at the last evaluation (history kinds only)
-  std::vector<std::uint32_t> wall_offsets_;
-  std::vector<WallContact> wall_contacts_;
-  std::vector<double> wall_hist_;
-  std::vector<std::uint8_t> wall_touch_;
-  struct WallCandidate {
-    std::uint32_t particle, wall, element;
-  };
-  std::vector<WallCandidate> wall_found_;  // build_lists() scratch, kept for its allocation
-  std::vector<std::uint32_t> wall_near_;
+  ContactGraph graph_;  // history stride model_.history_size()
   std::vector<Vec3> x_ref_;       // positions at the last build
   // Centre and radius of every particle side by side (32 bytes): the neighbour loop reads
   // them for every pair in the list. Kept in step with the store by the integration pass.
@@ -266,14 +246,6 @@ class System {
   };
   std::vector<PackedSphere> packed_;
   void pack();
-  HistoryTable pair_table_, wall_table_;  // reused at every build (their allocations)
-  struct ContactField {
-    std::string name;
-    std::size_t components = 0;
-    std::vector<double> values;  // pairs() x components, in list order
-    HistoryTable carried;        // by pair key, between collect and apply
-  };
-  std::vector<ContactField> contact_fields_;
   double t_ref_ = 0.0;            // time of the last build
   long builds_since_sort_ = 0;
   double max_disp2_ = 0.0;        // largest squared displacement since the last build

@@ -1,8 +1,8 @@
 // Helpers shared by the files that implement dem::System (system.cpp, integration.cpp,
-// contact_graph.cpp, contact_forces.cpp, diagnostics.cpp, system_checkpoint.cpp): wall-clock
-// stage timing, number formatting for messages, the thread policy of the particle loops
-// and the id limit of the contact keys (contact_history.hpp). Not part of the engine's API;
-// nothing here is seen by a user.
+// system_rebuild.cpp, contact_forces.cpp, diagnostics.cpp, system_checkpoint.cpp) and
+// dem::ContactGraph (contact_graph.cpp): wall-clock stage timing, number formatting for
+// messages, the thread policy of the particle loops and the id limit of the contact keys
+// (contact_history.hpp). Not part of the engine's API; nothing here is seen by a user.
 #pragma once
 
 #include <omp.h>
