@@ -167,7 +167,6 @@ void ContactGraph::apply_by_ids(std::span<const std::int64_t> id, std::span<cons
       }
   for (auto& field : fields_) {
     const std::size_t c = field.components;
-    field.values.assign(pairs_.pairs() * c, 0.0);
     if (field.carried.size() == 0) continue;
     for (std::size_t i = 0; i < pairs_.rows(); ++i)
       for (std::uint32_t k = pairs_.offsets[i]; k < pairs_.offsets[i + 1]; ++k)
@@ -232,6 +231,7 @@ void ContactGraph::build(const CellGrid& grid, std::span<const Vec3> x, std::spa
   for (const auto& c : found) wall_contacts_[fill[c.particle]++] = WallContact{c.wall, c.element};
   wall_hist_.assign(wall_contacts_.size() * s, 0.0);
   wall_touch_.assign(wall_contacts_.size(), 0);
+  for (auto& field : fields_) field.values.assign(pairs_.pairs() * field.components, 0.0);
 }
 
 // ------------------------------------------------------------------ checkpoints
