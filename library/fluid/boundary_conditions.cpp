@@ -41,6 +41,16 @@ BoundaryCoeffs<T> FixedGradient<T>::coeffs(const Mesh&, long, long, const T&, do
   return {FieldTraits<T>::one(), (1.0 / delta) * gradient_, T{}, gradient_};
 }
 
+BoundaryCoeffs<double> FixedFluxPressure::coeffs(const Mesh&, long, long k, const double&, double delta) const {
+  const double g = gradients_[static_cast<std::size_t>(k)];
+  return {1.0, g / delta, 0.0, g};
+}
+
+void FixedFluxPressure::attach(const Mesh& mesh, const Patch& patch) {
+  BoundaryCondition<double>::attach(mesh, patch);
+  gradients_.assign(static_cast<std::size_t>(patch.size), 0.0);
+}
+
 template <>
 BoundaryCoeffs<double> Symmetry<double>::coeffs(const Mesh&, long, long, const double&, double) const {
   return {1.0, 0.0, 0.0, 0.0};
@@ -134,6 +144,13 @@ const ScalarBcRegistry& scalar_boundary_conditions() {
   static const ScalarBcRegistry r = [] {
     ScalarBcRegistry reg("boundary condition");
     register_common<double>(reg);
+    reg.add("fixed_flux_pressure",
+            "pressure where the velocity is given: the normal gradient that balances the body force (set by the "
+            "flow solver)",
+            std::make_shared<Schema>(),
+            [](const Parameters&, const std::string&) -> std::unique_ptr<BoundaryCondition<double>> {
+              return std::make_unique<FixedFluxPressure>();
+            });
     return reg;
   }();
   return r;

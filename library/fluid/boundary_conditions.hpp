@@ -3,8 +3,10 @@
 // the fixed pressure of an outlet, a wall temperature), zero_gradient (an outlet for
 // velocity and scalars, a wall for pressure, an adiabatic wall), fixed_gradient (a heat
 // flux), no_slip (a wall at rest), symmetry (a slip plane: no normal velocity, no normal
-// gradient of the tangential part or of a scalar) and empty (the front and back of a 2D
-// mesh: no flux at all). Each condition gives, per face, the boundary value as a linear
+// gradient of the tangential part or of a scalar), empty (the front and back of a 2D
+// mesh: no flux at all) and fixed_flux_pressure (the pressure on a patch whose velocity
+// is given: the normal gradient that balances the body force there, set by the flow
+// solver, as OpenFOAM's fixedFluxPressure). Each condition gives, per face, the boundary value as a linear
 // function of the owner cell's value, phi_b = vi phi_P + vb, and the normal gradient as
 // (dphi/dn)_b = gi phi_P + gb, so that the operators can put the part proportional to
 // phi_P on the matrix diagonal (Jasak 1996, PhD thesis, section 3.6; Moukalled, Mangani &
@@ -94,6 +96,25 @@ class FixedGradient : public BoundaryCondition<T> {
 
  private:
   T gradient_;
+};
+
+// The pressure on a patch whose velocity (and so mass flux) is prescribed: the normal
+// gradient per face that the flow solver sets to the body force there, rho g . n, so
+// that the pressure force and the weight of the fluid balance across the face and the
+// hydrostatic pressure continues through the boundary cells (a zero gradient would put
+// half a cell's weight of spurious force into every cell on an inlet or a floor). The
+// prescribed flux is untouched: the solver adds the same body force to the face's flux.
+class FixedFluxPressure : public BoundaryCondition<double> {
+ public:
+  std::string type() const override { return "fixed_flux_pressure"; }
+  BoundaryCoeffs<double> coeffs(const Mesh&, long, long k, const double&, double delta) const override;
+  void attach(const Mesh& mesh, const Patch& patch) override;
+  // Outward normal gradient of face start + k of the patch; zero when attached.
+  std::vector<double>& gradients() { return gradients_; }
+  const std::vector<double>& gradients() const { return gradients_; }
+
+ private:
+  std::vector<double> gradients_;
 };
 
 template <class T>

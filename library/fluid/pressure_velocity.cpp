@@ -39,10 +39,36 @@ FlowSolver::FlowSolver(const Mesh& mesh, VectorField& U, ScalarField& p, FlowSet
   grad_u_.assign(nc, GradOf<Vec3>{});
   for (auto* v : {&mflux_, &phi_hbya_, &d_face_, &mu_face_, &p_flux_}) v->assign(nf, 0.0);
   rho_b_.assign(at(mesh.n_faces() - mesh.n_internal_faces()), settings_.density);
+  gravity_on_ = settings_.gravity.x != 0.0 || settings_.gravity.y != 0.0 || settings_.gravity.z != 0.0;
   if (settings_.pressure_reference_cell < 0 || settings_.pressure_reference_cell >= mesh.n_cells())
     throw InputError({mesh.source()}, "the pressure reference cell " + std::to_string(settings_.pressure_reference_cell) +
                                           " is not a cell of the mesh (0 .. " + std::to_string(mesh.n_cells() - 1) + ")");
   flux_from_velocity();
+}
+
+// The density on boundary face f: the inflow's where the velocity is given, else the
+// owner cell's.
+double FlowSolver::boundary_rho(long f) const {
+  const long ni = mesh_->n_internal_faces();
+  const int pi = mesh_->patch_of_face(f);
+  return U_->bc(pi).fixes_value() ? rho_b_[at(f - ni)] : rho_[at(mesh_->owner()[at(f)])];
+}
+
+// The fixed_flux_pressure patches' normal gradients: the weight of the fluid at the face,
+// rho g . n (outward n), so that the pressure continues hydrostatically into the boundary.
+void FlowSolver::balance_boundary_pressure() {
+  if (!gravity_on_) return;  // the gradients stay zero
+  const Mesh& m = *mesh_;
+  for (std::size_t pi = 0; pi < m.patches().size(); ++pi) {
+    auto* bc = dynamic_cast<FixedFluxPressure*>(&p_->bc(static_cast<int>(pi)));
+    if (!bc) continue;
+    const Patch& patch = m.patches()[pi];
+    for (long k = 0; k < patch.size; ++k) {
+      const long f = patch.start + k;
+      bc->gradients()[at(k)] = boundary_rho(f) * dot(settings_.gravity, normalized(m.face_areas()[at(f)]));
+    }
+  }
+  p_->correct_boundary();
 }
 
 void FlowSolver::add_porous_zone(const std::string& zone, double d, double f) {
@@ -124,7 +150,7 @@ void FlowSolver::assemble_momentum(double dt, bool transient) {
 double FlowSolver::solve_momentum() {
   const auto nc = at(mesh_->n_cells());
   const auto& vol = mesh_->cell_volumes();
-  pressure_gradient();
+  update_pressure_gradient();
   // The pressure gradient joins the source for the predictor only: H(u) excludes it.
   for (std::size_t c = 0; c < nc; ++c) um_.source()[c] -= (eps_[c] * vol[c]) * grad_p_[c];
   const SolveReport<Vec3> r = um_.solve(*U_, *momentum_solver_, iteration_, time_);
@@ -141,6 +167,16 @@ double FlowSolver::correct_pressure(double dt, bool transient, double relax_p, b
   const auto& S = m.face_areas();
   um_.a_diagonal(a_);
   um_.h_operator(U_->cells(), h_);
+  // The weight of the fluid leaves H and enters the faces' fluxes as rho_f g . S, beside
+  // the compact pressure difference it balances (a body-force-consistent Rhie-Chow
+  // interpolation): a fluid at rest in a column of varying porosity or resistance then has
+  // no face flux and no cell velocity, to round-off, instead of the cells' weight and the
+  // faces' pressure differences disagreeing by the interpolation error.
+  const auto& vol = m.cell_volumes();
+  const Vec3 g = settings_.gravity;
+  if (gravity_on_)
+    for (std::size_t c = 0; c < nc; ++c) h_[c] -= (rho_eps_[c] * vol[c]) * g;
+  balance_boundary_pressure();
   for (std::size_t c = 0; c < nc; ++c) {
     rau_[c] = 1.0 / a_[c];
     hbya_[c] = rau_[c] * h_[c];
@@ -165,17 +201,23 @@ double FlowSolver::correct_pressure(double dt, bool transient, double relax_p, b
       d_face_[at(f)] = rho_f * (w * sp_[o] + (1.0 - w) * sp_[n]);
       phi_hbya_[at(f)] = rho_f * dot(w * hbya_[o] + (1.0 - w) * hbya_[n], S[at(f)]);
     }
+    if (gravity_on_) phi_hbya_[at(f)] += d_face_[at(f)] * (w * rho_[o] + (1.0 - w) * rho_[n]) * dot(g, S[at(f)]);
   }
   for (std::size_t pi = 0; pi < m.patches().size(); ++pi) {
     const Patch& patch = m.patches()[pi];
     const bool empty = patch.type == "empty";
     const bool fixed = U_->bc(static_cast<int>(pi)).fixes_value();
+    const bool flux_pressure = dynamic_cast<const FixedFluxPressure*>(&p_->bc(static_cast<int>(pi))) != nullptr;
     for (long f = patch.start; f < patch.start + patch.size; ++f) {
       const auto o = at(own[at(f)]);
       const double rho_f = fixed ? rho_b_[at(f - ni)] : rho_[o] * eps_[o];  // (as in flux_from_velocity)
       d_face_[at(f)] = rho_f * sp_[o];
       // A prescribed velocity prescribes the mass flux; elsewhere (outlets) it follows H/A.
       phi_hbya_[at(f)] = empty ? 0.0 : rho_f * dot(fixed ? U_->boundary_value(f) : hbya_[o], S[at(f)]);
+      // The face's weight; where the velocity is given, a fixed_flux_pressure's gradient
+      // takes it out again (and a zero gradient has none to take out: none is added).
+      if (gravity_on_ && !empty && (!fixed || flux_pressure))
+        phi_hbya_[at(f)] += d_face_[at(f)] * boundary_rho(f) * dot(g, S[at(f)]);
     }
   }
   fvc::div(geom_, phi_hbya_, div_);
@@ -206,9 +248,11 @@ double FlowSolver::correct_pressure(double dt, bool transient, double relax_p, b
     p_->correct_boundary();
   }
   d_cell_ = sp_;
-  pressure_gradient();
+  update_pressure_gradient();
   auto& u = U_->cells();
   for (std::size_t c = 0; c < nc; ++c) u[c] = hbya_[c] - sp_[c] * grad_p_[c];
+  if (gravity_on_)
+    for (std::size_t c = 0; c < nc; ++c) u[c] += (sp_[c] * rho_[c]) * g;
   U_->correct_boundary();
   return first_residual;
 }
@@ -218,11 +262,14 @@ double FlowSolver::correct_pressure(double dt, bool transient, double relax_p, b
 // flux continuous through two half-cells in series. Where A is smooth this is linear
 // interpolation up to O(h^2); at the edge of a porous zone, where A jumps by orders of
 // magnitude, it keeps the cell-centred gradient (and so the velocity that the resistance
-// acts on) from averaging the clear fluid's gradient with the zone's (the pressure-
-// interpolation counterpart of the body-force-weighted schemes, e.g. Mencinger & Zun
-// 2007, J. Comput. Phys. 221, 524-538). Before the first pressure solve, linear weights.
-void FlowSolver::pressure_gradient() {
-  if (!settings_.momentum_weighted_pressure) {
+// acts on) from averaging the clear fluid's gradient with the zone's. Each cell's
+// pressure is carried to the face hydrostatically, p + rho g . (x_f - x_c), before the
+// weighting (the body-force-weighted interpolation of Mencinger & Zun 2007, J. Comput.
+// Phys. 221, 524-538), so that a fluid at rest has exactly the gradient rho g whatever the
+// weights. Before the first pressure solve, linear weights.
+void FlowSolver::update_pressure_gradient() {
+  const Vec3 g = settings_.gravity;
+  if (!settings_.momentum_weighted_pressure && !gravity_on_) {
     fvc::grad(geom_, *p_, grad_p_, gradient_);
     return;
   }
@@ -231,13 +278,23 @@ void FlowSolver::pressure_gradient() {
   const auto& own = m.owner();
   const auto& nei = m.neighbour();
   const auto& p = p_->cells();
+  const auto& xc = m.cell_centres();
+  const auto& xf = m.face_centres();
   std::fill(grad_p_.begin(), grad_p_.end(), Vec3{});
   for (long f = 0; f < ni; ++f) {
     const auto o = at(own[at(f)]), n = at(nei[at(f)]);
     const double w = geom_.weight[at(f)];
-    const double co = w * d_cell_[o], cn = (1.0 - w) * d_cell_[n];
-    const double wo = co + cn > 0.0 ? co / (co + cn) : w;
-    const Vec3 pf = (wo * p[o] + (1.0 - wo) * p[n]) * m.face_areas()[at(f)];
+    double wo = w;
+    if (settings_.momentum_weighted_pressure) {
+      const double co = w * d_cell_[o], cn = (1.0 - w) * d_cell_[n];
+      if (co + cn > 0.0) wo = co / (co + cn);
+    }
+    double po = p[o], pn = p[n];
+    if (gravity_on_) {
+      po += rho_[o] * dot(g, xf[at(f)] - xc[o]);
+      pn += rho_[n] * dot(g, xf[at(f)] - xc[n]);
+    }
+    const Vec3 pf = (wo * po + (1.0 - wo) * pn) * m.face_areas()[at(f)];
     grad_p_[o] += pf;
     grad_p_[n] -= pf;
   }
@@ -353,6 +410,8 @@ std::vector<double> FlowSolver::save_state() const {
     put(out, *v);
   put(out, u_p_);
   put(out, rho_b_);
+  put(out, grad_p_);  // of the last correction, with the density of then
+  put(out, boundary_pressure_gradients());
   return out;
 }
 
@@ -373,8 +432,27 @@ void FlowSolver::restore_state(const std::vector<double>& s) {
     get(s, pos, *v);
   get(s, pos, u_p_);
   get(s, pos, rho_b_);
+  get(s, pos, grad_p_);
+  std::vector<double> gb = boundary_pressure_gradients();
+  get(s, pos, gb);
+  const Mesh& m = *mesh_;
+  for (std::size_t pi = 0; pi < m.patches().size(); ++pi)
+    if (auto* bc = dynamic_cast<FixedFluxPressure*>(&p_->bc(static_cast<int>(pi))))
+      for (long k = 0; k < m.patches()[pi].size; ++k)
+        bc->gradients()[at(k)] = gb[at(m.patches()[pi].start + k - m.n_internal_faces())];
   U_->correct_boundary();
   p_->correct_boundary();
+}
+
+// The fixed_flux_pressure gradients per boundary face (zero elsewhere).
+std::vector<double> FlowSolver::boundary_pressure_gradients() const {
+  const Mesh& m = *mesh_;
+  std::vector<double> gb(at(m.n_faces() - m.n_internal_faces()), 0.0);
+  for (std::size_t pi = 0; pi < m.patches().size(); ++pi)
+    if (const auto* bc = dynamic_cast<const FixedFluxPressure*>(&p_->bc(static_cast<int>(pi))))
+      for (long k = 0; k < m.patches()[pi].size; ++k)
+        gb[at(m.patches()[pi].start + k - m.n_internal_faces())] = bc->gradients()[at(k)];
+  return gb;
 }
 
 }  // namespace xdem::fluid

@@ -88,6 +88,11 @@ class FlowSolver {
   void add_porous_zone(const std::string& zone, double d, double f);
 
   const std::vector<double>& mass_flux() const { return mflux_; }  // kg/s per face, owner -> neighbour
+  // The cell pressure gradient of the last pressure correction (Pa/m): face pressures
+  // weighted as in the face fluxes and carried to the faces hydrostatically, so that a
+  // fluid at rest has exactly rho g. What the particles' pressure force and the zone's
+  // probes should use.
+  const std::vector<Vec3>& pressure_gradient() const { return grad_p_; }
   const FvGeometry& geometry() const { return geom_; }
   const FlowSettings& settings() const { return settings_; }
   double time() const { return time_; }
@@ -112,7 +117,10 @@ class FlowSolver {
   // `final`: the last corrector of a time step, solved to the absolute tolerance.
   double correct_pressure(double dt, bool transient, double relax_p, bool final = false);
   double continuity_error();
-  void pressure_gradient();
+  void update_pressure_gradient();
+  void balance_boundary_pressure();
+  double boundary_rho(long face) const;
+  std::vector<double> boundary_pressure_gradients() const;
   void flux_from_velocity();
 
   const Mesh* mesh_;
@@ -133,6 +141,7 @@ class FlowSolver {
   long iteration_ = 0;
   double time_ = 0.0;
   double last_dt_ = 0.0;
+  bool gravity_on_ = false;
   // Per cell.
   std::vector<double> rho_, eps_, beta_, rho_eps_, rho_eps_old_, rho_eps_old_old_, a_, rau_, sp_, div_, p_prev_, d_cell_;
   std::vector<Vec3> u_p_, h_, hbya_, grad_p_, body_;

@@ -179,10 +179,11 @@ TEST_CASE("cfd/porous_zone: a Darcy-Forchheimer block gives its analytic pressur
 TEST_CASE("cfd/porous_zone: a scheduled inlet and the averages over a cell zone", "[cfd][cli]") {
   // Plug flow (slip walls, one cell across) through the Darcy-Forchheimer block at half the
   // velocity for the first second, then ramped to the full 0.2 m/s: the zone's averages
-  // over the block's core (two cells from its edges, where the Gauss gradients of the edge
-  // cells mix the block's gradient with the clear duct's) give the superficial velocity the
-  // schedule asks for and the analytic gradient (mu d + rho |u| f / 2) u, exactly but for
-  // SIMPLE's tolerance.
+  // over the block's core give the superficial velocity the schedule asks for and the
+  // analytic gradient (mu d + rho |u| f / 2) u, exactly but for SIMPLE's tolerance. The
+  // core keeps four cells from the block's edges: there the resistance jumps by 10^5 and
+  // the cell-centred velocity that it acts on wiggles (+43 % in the last clear cell, +0.15 %
+  // two cells in, 4e-5 four cells in; the fluxes are exact throughout).
   std::string text = kDuct;
   auto replace = [&](const std::string& from, const std::string& to) {
     const auto at = text.find(from);
@@ -192,7 +193,7 @@ TEST_CASE("cfd/porous_zone: a scheduled inlet and the averages over a cell zone"
   replace("time: {end: 1 s, coupling: 1 s}", "time: {end: 2 s, coupling: 0.5 s}");
   replace("cells: [60, 10, 10]", "cells: [60, 1, 1]");
   replace("zones: {block: {min: [0.1 m, 0, 0], max: [0.2 m, 0.05 m, 0.05 m]}}",
-          "zones: {block: {min: [0.1 m, 0, 0], max: [0.2 m, 0.05 m, 0.05 m]}, core: {min: [0.11 m, 0, 0], max: [0.19 m, 0.05 m, 0.05 m]}}");
+          "zones: {block: {min: [0.1 m, 0, 0], max: [0.2 m, 0.05 m, 0.05 m]}, core: {min: [0.12 m, 0, 0], max: [0.18 m, 0.05 m, 0.05 m]}}");
   replace("inlet: {type: inlet, velocity: [0.2 m/s, 0, 0]}",
           "inlet: {type: inlet, velocity: [0.2 m/s, 0, 0], velocity_schedule: [[0 s, 0.5], [1 s, 0.5], [1.5 s, 1]]}");
   for (const char* w : {"ymin", "ymax", "zmin", "zmax"})

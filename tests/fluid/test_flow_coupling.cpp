@@ -377,3 +377,73 @@ TEST_CASE("a uniform temperature stays uniform while the porosity changes under 
   INFO("largest departure from 300 K: " << worst << " K");
   CHECK(worst < 1e-9);
 }
+
+TEST_CASE("under gravity a column of jittering porosity and drag is hydrostatic at rest and frictional in flow",
+          "[fluid][piso][gravity]") {
+  // The channel stood upright (gravity along -x), the porosity and the drag coefficient
+  // jumping from cell to cell as a packed bed's do, the inlet's pressure fixed_flux_pressure.
+  // At rest the discrete weight and pressure force must cancel in every cell and on every
+  // face: what was measured before they were made consistent was a checkerboard of cell
+  // velocities of 1 ... 20 mm/s and a frictional gradient off by 1 % of rho g in a packed
+  // bed's flow; here it is 1e-11 m/s. In flow, the pressure less its hydrostatic part must
+  // be that of the same column without gravity, to the linear solvers' tolerance.
+  const Mesh mesh = plug_channel(30);
+  const double rho = 1.2, g = 9.81;
+  auto run = [&](double u_in, double gravity, std::vector<double>& p_out, std::vector<Vec3>& grad_out,
+                 std::vector<Vec3>& u_out, double& flux_out) {
+    VectorField U(mesh, "U", "m/s", Vec3{u_in, 0, 0});
+    ScalarField p(mesh, "p", "Pa");
+    plug_conditions(U, p, u_in);
+    for (const char* patch : {"xmin", "ymin", "ymax"}) p.set_bc(patch, std::make_unique<FixedFluxPressure>());
+    FlowSettings s = plug_settings(rho, 1.8e-5);
+    s.gravity = Vec3{-gravity, 0, 0};
+    FlowSolver flow(mesh, U, p, s);
+    for (std::size_t c = 0; c < mesh.cell_volumes().size(); ++c) {
+      const double jitter = std::sin(1.7 * static_cast<double>(c));
+      flow.porosity()[c] = 0.43 + 0.05 * jitter;
+      flow.drag_coefficient()[c] = 60.0 * (1.0 + 0.5 * jitter);
+    }
+    for (int step = 0; step < 40; ++step) flow.advance(1e-3);
+    p_out = p.cells();
+    grad_out = flow.pressure_gradient();
+    u_out = U.cells();
+    flux_out = 0.0;
+    for (long f = 0; f < mesh.n_internal_faces(); ++f)
+      flux_out = std::max(flux_out, std::abs(flow.mass_flux()[static_cast<std::size_t>(f)]));
+  };
+  std::vector<double> p;
+  std::vector<Vec3> grad, u;
+  double flux = 0.0;
+  SECTION("at rest") {
+    run(0.0, g, p, grad, u, flux);
+    double u_max = 0.0, grad_err = 0.0;
+    for (std::size_t c = 0; c < u.size(); ++c) {
+      u_max = std::max(u_max, norm(u[c]));
+      grad_err = std::max(grad_err, norm(grad[c] - Vec3{-rho * g, 0, 0}));
+    }
+    std::printf("hydrostatic column: max |u| %.2e m/s, max |mass flux| %.2e kg/s, max |grad p - rho g| %.2e Pa/m\n",
+                u_max, flux, grad_err);
+    // To the pressure solver's tolerance (1e-8 on the normalised residual).
+    CHECK(u_max < 1e-9);
+    CHECK(flux < 1e-12);
+    CHECK(grad_err < 1e-8 * rho * g);
+  }
+  SECTION("in flow") {
+    std::vector<double> p0;
+    std::vector<Vec3> grad0, u0;
+    double flux0 = 0.0;
+    run(0.005, g, p, grad, u, flux);
+    run(0.005, 0.0, p0, grad0, u0, flux0);
+    double dg = 0.0, gmax = 0.0, du = 0.0;
+    for (std::size_t c = 0; c < u.size(); ++c) {
+      dg = std::max(dg, std::abs((grad[c].x + rho * g) - grad0[c].x));
+      gmax = std::max(gmax, std::abs(grad0[c].x));
+      du = std::max(du, norm(u[c] - u0[c]));
+    }
+    std::printf("column in flow: frictional gradient with and without gravity differ by %.2e of %.2e Pa/m; "
+                "velocities by %.2e m/s\n", dg, gmax, du);
+    CHECK(gmax > 0.1);  // the friction is there to compare
+    CHECK(dg < 1e-6 * gmax);
+    CHECK(du < 1e-9);
+  }
+}

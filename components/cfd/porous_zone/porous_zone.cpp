@@ -251,6 +251,7 @@ class PorousZone final : public Component {
       switch (s.kind) {
         case BoundaryKind::Inlet:
           U_->set_bc(name, std::make_unique<fluid::FixedValue<Vec3>>(s.schedule ? (*s.schedule)(0.0) * s.velocity : s.velocity));
+          P_->set_bc(name, std::make_unique<fluid::FixedFluxPressure>());
           if (energy_on_) {
             if (!s.temperature) throw InputError(locations_.at(name), "an inlet needs a 'temperature' (the zone solves the energy)");
             auto bc = std::make_unique<fluid::FixedValue<double>>(s.temperature_start > 0.0 ? T0_ : *s.temperature);
@@ -263,12 +264,13 @@ class PorousZone final : public Component {
           break;
         case BoundaryKind::Wall:
           U_->set_bc(name, std::make_unique<fluid::NoSlip>());
+          P_->set_bc(name, std::make_unique<fluid::FixedFluxPressure>());
           if (s.temperature) T_->set_bc(name, std::make_unique<fluid::FixedValue<double>>(*s.temperature));
           break;
         case BoundaryKind::Symmetry:
           U_->set_bc(name, std::make_unique<fluid::Symmetry<Vec3>>());
           T_->set_bc(name, std::make_unique<fluid::Symmetry<double>>());
-          P_->set_bc(name, std::make_unique<fluid::Symmetry<double>>());
+          P_->set_bc(name, std::make_unique<fluid::FixedFluxPressure>());  // (no normal gradient but the weight's)
           break;
         case BoundaryKind::Empty:
           U_->set_bc(name, std::make_unique<fluid::Empty<Vec3>>());
@@ -335,7 +337,6 @@ class PorousZone final : public Component {
         *mesh_, coupling::void_fraction_schemes().create(vf["type"].scalar(), vf),
         coupling::drag_laws().create(dr["type"].scalar(), dr),
         cp.string("pressure") == "shared" ? coupling::PressureForm::Shared : coupling::PressureForm::FluidOnly, gravity_);
-    grad_p_.assign(mesh_->n_cells(), Vec3{});
     update_coupling_fields();
 
     log::info(name() + ": mesh of " + std::to_string(mesh_->n_cells()) + " cells, " +
@@ -736,7 +737,7 @@ class PorousZone final : public Component {
       eps += v * porosity[c];
       rho += v * density[c];
       q = q + v * u_superficial_[c];
-      drive = drive + v * (density[c] * gravity_ - grad_p_[c]);
+      drive = drive + v * (density[c] * gravity_ - flow_->pressure_gradient()[c]);
     }
     if (V <= 0.0) return 0.0;
     if (what == "porosity") return eps / V;
@@ -817,7 +818,6 @@ class PorousZone final : public Component {
 
   // The pressure gradient and the velocity the particles see, after every solve.
   void update_coupling_fields() {
-    fluid::fvc::grad(flow_->geometry(), *P_, grad_p_);
     // The interstitial velocity the particles see: reconstructed from the conservative
     // face fluxes (superficial, eps u . S), not the cell-centred velocity of the
     // pressure-velocity coupling, which next to a particle's concentrated drag (or any jump
@@ -844,7 +844,9 @@ class PorousZone final : public Component {
   void particle_forces(std::vector<Vec3>& force) {
     const auto& rho = flow_->density();
     std::vector<double> mu(mesh_->n_cells(), flow_->settings().viscosity);
-    const coupling::CellFluidState cells{seen_velocity(), grad_p_, rho, mu};
+    // The pressure gradient of the solver's own face balance (hydrostatic to round-off at
+    // rest): the buoyancy of a particle is then its displaced weight, in every cell.
+    const coupling::CellFluidState cells{seen_velocity(), flow_->pressure_gradient(), rho, mu};
     std::vector<double> K(mesh_->n_cells());
     std::vector<Vec3> S(mesh_->n_cells());
     exchange_->forces(cells, velocities_, force, K, S);
@@ -877,7 +879,7 @@ class PorousZone final : public Component {
   double p_op_ = 101325.0, T0_ = 300.0, step_ = 1e-3, time_ = 0.0;
   Vec3 gravity_{};
   fluid::FlowResiduals last_;
-  std::vector<Vec3> positions_, velocities_, grad_p_;
+  std::vector<Vec3> positions_, velocities_;
   std::vector<Vec3> u_superficial_, u_seen_;  // eps u and u from the face fluxes, per cell
   std::vector<double> pending_heat_, pending_conductance_, pending_gt_;
   double heat_received_ = 0.0, heat_into_gas_ = 0.0, mass_received_ = 0.0;
