@@ -53,7 +53,7 @@ namespace fsys = std::filesystem;
 
 const std::vector<std::string> kReferenceKinds{"experiment", "analytic", "correlation", "code"};
 const std::vector<std::string> kMetrics{"max_error_of_span", "rms_error_of_span", "max_abs_error", "max_rel_error",
-                                        "x_at_reference_y"};
+                                        "mean_rel_error", "x_at_reference_y"};
 const char* const kProbes = "probes.csv";
 
 std::shared_ptr<Schema> case_schema() {
@@ -69,7 +69,9 @@ std::shared_ptr<Schema> case_schema() {
   cmp->string("x", "abscissa column in both files").defaults("time");
   cmp->choice("metric", kMetrics,
               "max_error_of_span: max|sim-ref|/(max ref - min ref); rms_error_of_span; max_abs_error "
-              "(tolerance with unit); max_rel_error: max|sim-ref|/|ref|; x_at_reference_y: |x_sim - x_ref|/|x_ref| "
+              "(tolerance with unit); max_rel_error: max|sim-ref|/|ref|; mean_rel_error: |mean sim - mean ref|/|mean ref| "
+              "over the compared points (a fluctuating signal: a fluidised bed's pressure drop); x_at_reference_y: "
+              "|x_sim - x_ref|/|x_ref| "
               "where x_sim is the first abscissa at which the simulation reaches the y of the reference's one row")
       .required();
   cmp->string("tolerance", "pass if metric <= tolerance (a number, or a quantity for max_abs_error)").required();
@@ -330,7 +332,7 @@ void evaluate(Case& c) {
       c.pass = c.pass && m.pass;
       continue;
     }
-    double max_err = 0, sum_sq = 0, max_rel = 0;
+    double max_err = 0, sum_sq = 0, max_rel = 0, sum_r = 0, sum_s = 0;
     double rmin = INFINITY, rmax = -INFINITY;
     const double from = m.from_text.empty() ? -INFINITY : units::to_si(m.from_text, sim.x_unit);
     const double to = m.to_text.empty() ? INFINITY : units::to_si(m.to_text, sim.x_unit);
@@ -340,6 +342,8 @@ void evaluate(Case& c) {
       const double e = std::abs(s - r);
       max_err = std::max(max_err, e);
       sum_sq += e * e;
+      sum_r += r;
+      sum_s += s;
       if (r != 0) max_rel = std::max(max_rel, e / std::abs(r));
       rmin = std::min(rmin, r);
       rmax = std::max(rmax, r);
@@ -385,6 +389,7 @@ void evaluate(Case& c) {
       m.tolerance = units::to_si(m.tolerance_text, "1");
       if (m.metric == "max_error_of_span") m.value = span > 0 ? max_err / span : NAN;
       else if (m.metric == "rms_error_of_span") m.value = span > 0 ? std::sqrt(sum_sq / n) / span : NAN;
+      else if (m.metric == "mean_rel_error") m.value = sum_r != 0 ? std::abs(sum_s - sum_r) / std::abs(sum_r) : NAN;
       else m.value = max_rel;
     }
     m.pass = std::isfinite(m.value) && m.value <= m.tolerance;

@@ -716,12 +716,16 @@ TEST_CASE("validate derives columns, compares against another abscissa and finds
   // interpolated linearly, t = 12.x s).
   std::ofstream(root / "heatup" / "case.yaml", std::ios::app)
       << "  - {name: half-way time, simulated: theta_centre, reference: theta_centre, metric: x_at_reference_y,\n"
-         "     reference_file: data/half.csv, tolerance: 0.01, figure: time}\n";
+         "     reference_file: data/half.csv, tolerance: 0.01, figure: time}\n"
+         // The mean over the compared points (a fluctuating signal's level).
+         "  - {name: centre mean, simulated: theta_centre, reference: theta_centre, metric: mean_rel_error,\n"
+         "     from: 5 s, tolerance: 0.005, figure: time}\n";
   fs::remove_all(report);
   r = run_xdem("validate --root '" + root.string() + "' --report '" + report.string() + "'");
   INFO(r.output);
   CHECK(r.status == 0);
   CHECK(r.output.find("half-way time: time = ") != std::string::npos);
+  CHECK(r.output.find("mean_rel_error       centre mean") != std::string::npos);
   CHECK(read_file(report / "index.md").find("reference of 'half-way time' (analytic): analytic: the time at which") !=
         std::string::npos);
 

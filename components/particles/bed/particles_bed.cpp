@@ -296,6 +296,13 @@ class ParticleBed final : public Component {
     if (q == "translational_energy") return system_->translational_energy();
     if (q == "rotational_energy") return system_->rotational_energy();
     if (q == "mean_height") return mean_height();
+    if (q == "fluid_force_x" || q == "fluid_force_y" || q == "fluid_force_z") {
+      // The force the coupled fluid exerts on the whole bed now (drag and pressure, held
+      // from the last exchange): against the bed's weight, how much of it the gas carries.
+      Vec3 sum{};
+      for (const Vec3& f : system_->particles().external_force()) sum += f;
+      return q.back() == 'x' ? sum.x : q.back() == 'y' ? sum.y : sum.z;
+    }
     if (q == "contacts") return static_cast<double>(st.closed);
     if (q == "max_overlap") return st.max_overlap;
     if (q == "max_normal_force") return st.max_normal_force;
@@ -1066,6 +1073,9 @@ void register_particles_bed() {
       {"translational_energy", "J", "sum of m v^2 / 2"},
       {"rotational_energy", "J", "sum of I w^2 / 2"},
       {"mean_height", "m", "mean centre height against gravity"},
+      {"fluid_force_x", "N", "sum of the forces a coupled fluid exerts on the particles now (drag and pressure)"},
+      {"fluid_force_y", "N", "sum of the forces a coupled fluid exerts on the particles now (drag and pressure)"},
+      {"fluid_force_z", "N", "sum of the forces a coupled fluid exerts on the particles now (drag and pressure)"},
       {"contacts", "1", "closed contacts (pairs and walls)"},
       {"coordination_number", "1", "mean number of contacts per particle"},
       {"max_overlap", "m", "largest overlap of a closed contact now"},
