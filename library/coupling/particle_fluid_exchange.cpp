@@ -49,10 +49,11 @@ void ParticleFluidExchange::view(const CellFluidState& cells, std::span<Particle
 }
 
 void ParticleFluidExchange::forces(const CellFluidState& cells, std::span<const Vec3> vp, std::span<Vec3> force,
-                                   std::span<double> K, std::span<Vec3> S) const {
+                                   std::span<double> K, std::span<Vec3> S, std::span<Vec3> D) const {
   const auto& w = weights_;
   std::fill(K.begin(), K.end(), 0.0);
   std::fill(S.begin(), S.end(), Vec3{});
+  std::fill(D.begin(), D.end(), Vec3{});
   std::vector<ParticleView> seen(w.particles());
   view(cells, seen);
   for (std::size_t p = 0; p < w.particles(); ++p) {
@@ -77,6 +78,7 @@ void ParticleFluidExchange::forces(const CellFluidState& cells, std::span<const 
       const long c = w.cells[k];
       K[c] += w.weights[k] * beta;
       S[c] += (w.weights[k] * beta) * vp[p];
+      D[c] -= (w.weights[k] * beta) * slip;
     }
   }
 }

@@ -4,17 +4,20 @@
 // particle sees (interpolated with the same weights), the drag and pressure-gradient
 // forces on each particle and the momentum exchange term of each cell, and the particles'
 // heat and mass deposited with the same weights. Using one set of weights for all of it
-// makes the exchange exact: the force the cells lose is the force the particles gain,
-// sum_c (K_c u_c - S_c) = sum_p beta_p (u_f,p - v_p) to round-off, because u_f,p is the
-// weighted mean of the cell velocities.
+// makes the exchange exact: the drag the cells receive, D_c = -sum_p w_pc beta_p (u_f,p -
+// v_p), sums to minus the drag the particles gain, to round-off; and where the fluid
+// velocities given are the cell velocities of the momentum equation, so does its implicit
+// form sum_c (K_c u_c - S_c), because u_f,p is the weighted mean of the cell velocities.
 // The fluid momentum equation in either of its usual forms (Zhou et al. 2010, J. Fluid
 // Mech. 661, 482, "model A" and "model B"):
 //   pressure: shared      the fluid carries eps grad p; each particle feels the drag
 //                         F_d = beta_p (u_f - v_p) and -V_p grad p (buoyancy included);
 //   pressure: fluid_only  the fluid carries grad p; each particle feels beta_p/eps (u_f -
 //                         v_p) and the buoyancy of the fluid it displaces, -rho_f V_p g.
-// The cell term is implicit in the fluid velocity: the momentum equation of cell c gains
-// -(K_c u_c - S_c) [N], with K_c = sum_p w_pc beta'_p and S_c = sum_p w_pc beta'_p v_p.
+// The cell terms: the drag D_c [N] the particles' drag puts on cell c at the exchange (what
+// a zone holds, as the particles hold theirs, until the next exchange), and its implicit
+// form -(K_c u_c - S_c) [N], with K_c = sum_p w_pc beta'_p and S_c = sum_p w_pc beta'_p v_p
+// (a zone takes K_c to keep the held drag stable: fluid/pressure_velocity.hpp, held_drag).
 // The user writes, under a CFD zone coupled to a bed:
 //   coupling: {void_fraction: {type: void_fraction/divided}, drag: {type: drag/beetstra},
 //              pressure: shared}
@@ -67,11 +70,11 @@ class ParticleFluidExchange {
   // viscosity), with the weights of stage 1.
   void view(const CellFluidState& cells, std::span<ParticleView> out) const;
 
-  // Stage 3, forces: the force on every particle [N] (drag and pressure or buoyancy) and
-  // the implicit cell exchange terms K_c [kg/s] and S_c [N] (see the header). Particles in
-  // the order of locate(); velocities of the particles v_p.
+  // Stage 3, forces: the force on every particle [N] (drag and pressure or buoyancy), the
+  // drag on each cell D_c [N] and the implicit cell exchange terms K_c [kg/s] and S_c [N]
+  // (see the header). Particles in the order of locate(); velocities of the particles v_p.
   void forces(const CellFluidState& cells, std::span<const Vec3> particle_velocities, std::span<Vec3> force,
-              std::span<double> cell_coefficient, std::span<Vec3> cell_source) const;
+              std::span<double> cell_coefficient, std::span<Vec3> cell_source, std::span<Vec3> cell_drag) const;
 
   // Stage 4, heat and mass: per-particle amounts (J, kg, or rates) into the cells.
   void deposit(std::span<const double> per_particle, std::span<double> per_cell) const {

@@ -35,7 +35,7 @@ FlowSolver::FlowSolver(const Mesh& mesh, VectorField& U, ScalarField& p, FlowSet
     v->assign(nc, 0.0);
   std::fill(rho_.begin(), rho_.end(), settings_.density);
   std::fill(eps_.begin(), eps_.end(), 1.0);
-  for (auto* v : {&u_p_, &h_, &hbya_, &grad_p_, &body_}) v->assign(nc, Vec3{});
+  for (auto* v : {&u_p_, &f_drag_, &h_, &hbya_, &grad_p_, &body_}) v->assign(nc, Vec3{});
   grad_u_.assign(nc, GradOf<Vec3>{});
   for (auto* v : {&mflux_, &phi_hbya_, &d_face_, &mu_face_, &p_flux_}) v->assign(nf, 0.0);
   rho_b_.assign(at(mesh.n_faces() - mesh.n_internal_faces()), settings_.density);
@@ -143,7 +143,7 @@ void FlowSolver::assemble_momentum(double dt, bool transient) {
     for (long c : z.cells)
       sp_[at(c)] -= settings_.viscosity * z.d + 0.5 * rho_[at(c)] * norm(U_->cells()[at(c)]) * z.f;
   fvm::sp(um_, geom_, sp_);
-  for (std::size_t c = 0; c < nc; ++c) body_[c] = beta_[c] * u_p_[c] + rho_eps_[c] * settings_.gravity;
+  for (std::size_t c = 0; c < nc; ++c) body_[c] = beta_[c] * u_p_[c] + f_drag_[c] + rho_eps_[c] * settings_.gravity;
   fvm::source(um_, geom_, body_);
 }
 
@@ -409,6 +409,7 @@ std::vector<double> FlowSolver::save_state() const {
   for (const auto* v : {&mflux_, &rho_, &eps_, &beta_, &rho_eps_, &rho_eps_old_, &rho_eps_old_old_, &d_cell_})
     put(out, *v);
   put(out, u_p_);
+  put(out, f_drag_);
   put(out, rho_b_);
   put(out, grad_p_);  // of the last correction, with the density of then
   put(out, boundary_pressure_gradients());
@@ -431,6 +432,7 @@ void FlowSolver::restore_state(const std::vector<double>& s) {
   for (auto* v : {&mflux_, &rho_, &eps_, &beta_, &rho_eps_, &rho_eps_old_, &rho_eps_old_old_, &d_cell_})
     get(s, pos, *v);
   get(s, pos, u_p_);
+  get(s, pos, f_drag_);
   get(s, pos, rho_b_);
   get(s, pos, grad_p_);
   std::vector<double> gb = boundary_pressure_gradients();

@@ -83,6 +83,12 @@ class FlowSolver {
   std::vector<double>& porosity() { return eps_; }
   std::vector<double>& drag_coefficient() { return beta_; }  // kg/(m3 s)
   std::vector<Vec3>& drag_velocity() { return u_p_; }        // m/s
+  // An explicit force per unit volume on the fluid beside the implicit drag (N/m3, zero by
+  // default). A coupled zone holds there the drag the particles' own drag put on the cells
+  // at the last exchange, less its implicit form at that state, beta (u_p - u_exchange):
+  // the momentum the gas loses is then the momentum the bed gains, and the implicit part
+  // still answers to the flow changing within the interval.
+  std::vector<Vec3>& drag_force() { return f_drag_; }
   // The Darcy-Forchheimer resistance on the cell zone `zone`; throws InputError if the
   // mesh has no such zone.
   void add_porous_zone(const std::string& zone, double d, double f);
@@ -144,7 +150,7 @@ class FlowSolver {
   bool gravity_on_ = false;
   // Per cell.
   std::vector<double> rho_, eps_, beta_, rho_eps_, rho_eps_old_, rho_eps_old_old_, a_, rau_, sp_, div_, p_prev_, d_cell_;
-  std::vector<Vec3> u_p_, h_, hbya_, grad_p_, body_;
+  std::vector<Vec3> u_p_, f_drag_, h_, hbya_, grad_p_, body_;
   std::vector<GradOf<Vec3>> grad_u_;
   // Per face.
   std::vector<double> rho_b_;

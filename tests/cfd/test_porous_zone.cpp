@@ -319,6 +319,64 @@ TEST_CASE("cfd/porous_zone: a bed in hot upflow, coupled, restarts bit for bit",
                                  xdem::testing::checkpoint_state(b / "checkpoint_0.04s.h5"));
 }
 
+TEST_CASE("cfd/porous_zone: the momentum the gas loses is the momentum the bed gains", "[cfd][cli][conservation]") {
+  // A bed held in place (150 beads at random positions) in steady upflow between slip walls:
+  // the gas's momentum balance over the column, A (p_in - p_out) = F_bed + rho g int eps dV
+  // + (momentum carried out - carried in), must hold with F_bed the force the zone put on
+  // the particles (drag and pressure), as the bed sums it. Before the zone held the
+  // particles' own drag on the cells, the gas lost the drag of its cell velocities and the
+  // bed gained that of the face-flux velocities: 2.3 % apart in a fixed bed. (The
+  // momentum flows are not zero: next to the bed's edges the cell-centred velocities of the
+  // collocated coupling wiggle by 1 ... 2 %, and the outlet's carries that out.)
+  std::string text = kColumn;
+  auto replace = [&](const std::string& from, const std::string& to) {
+    const auto at = text.find(from);
+    REQUIRE(at != std::string::npos);
+    text.replace(at, from.size(), to);
+  };
+  replace("time: {end: 0.04 s, coupling: 0.01 s}", "time: {end: 0.3 s, coupling: 0.01 s}");
+  replace("    thermal: {temperature: 300 K, interior: {cells: 4}, heat_transfer: {correlation: gunn, void_fraction: 0.4}}\n",
+          "    hold_after: 0 s\n");
+  // The beads clear of the inlet's cell by more than the kernel's reach (3 widths): the
+  // gas enters at the velocity it has inside, and no viscous stress acts on the inlet
+  // (with beads in the first cell, mu eps du/dn on the inlet is 2e-4 of the drag).
+  replace("region: {min: [0, 0, 0], max: [20 mm, 20 mm, 40 mm]}", "region: {min: [0, 0, 15 mm], max: [20 mm, 20 mm, 45 mm]}");
+  replace("fluid: {name: air}", "fluid: {density: 1.2 kg/m3, viscosity: 1.8e-5 Pa s}\n    energy: false");
+  // One cell across: plug flow, so that the momentum carried out equals that carried in
+  // (with 4 x 4 cells the loose bed sends jets of 0.1 ... 0.6 m/s into the freeboard, and
+  // their momentum flux out, rho A var(u), is of the order of the difference sought).
+  replace("cells: [4, 4, 12], names: {zmin: inlet, zmax: outlet}}}",
+          "cells: [1, 1, 12], names: {zmin: inlet, zmax: outlet}}, zones: {all: {min: [0, 0, 0], max: [20 mm, 20 mm, 60 mm]}}}");
+  replace("inlet: {type: inlet, velocity: [0, 0, 0.3 m/s], temperature: 500 K}", "inlet: {type: inlet, velocity: [0, 0, 0.3 m/s]}");
+  for (const char* w : {"xmin", "xmax", "ymin", "ymax"})
+    replace(std::string(w) + ": {type: wall}", std::string(w) + ": {type: symmetry}");
+  replace("  - {from: gas.surroundings, to: bed.surroundings}\n  - {from: bed.sources, to: gas.sources}\n", "");
+  replace("quantities: [gas.pressure_drop, gas.T_outlet, gas.min_porosity, gas.heat_received, gas.heat_into_gas]",
+          "quantities: [gas.pressure_drop, gas.porosity_all, bed.fluid_force_z, bed.kinetic_energy, "
+          "gas.momentum_flow_inlet, gas.momentum_flow_outlet]");
+  replace("  - {type: vtk, every: 0.02 s}\n  - {type: checkpoint, every: 0.02 s}\n", "");
+  const fs::path fs_path = write_flowsheet("held_bed", text);
+  const fs::path out = scratch("held_bed_out");
+  const auto r = run_xdem("run '" + fs_path.string() + "' -q -o '" + out.string() + "'");
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  const double area = 0.02 * 0.02, volume = area * 0.06;
+  const double dp = last_probe(out / "probes.csv", "gas.pressure_drop");
+  const double eps = last_probe(out / "probes.csv", "gas.porosity_all");
+  const double force = last_probe(out / "probes.csv", "bed.fluid_force_z");
+  // Normal momentum flows: out through the outlet along +z, "out" through the inlet along -z.
+  const double out_z = last_probe(out / "probes.csv", "gas.momentum_flow_outlet") -
+                       last_probe(out / "probes.csv", "gas.momentum_flow_inlet");
+  const double gas = area * dp - 1.2 * 9.81 * eps * volume - out_z;
+  INFO("A dp - rho g int eps - momentum out = " << gas << " N (momentum out " << out_z << " N), force on the bed "
+                                               << force << " N (porosity " << eps << ")");
+  CHECK(last_probe(out / "probes.csv", "bed.kinetic_energy") == 0.0);
+  CHECK(force > 0.1 * area * dp);  // the drag is there to compare
+  // What the balance leaves out is the viscous stress on the inlet, mu (u_1 - u_in) / delta A
+  // with the first cell's velocity 0.2 % off the inlet's: about 2e-9 N, 7e-6 of the force.
+  CHECK(force == Approx(gas).epsilon(2e-5));
+}
+
 TEST_CASE("cfd/porous_zone: bad input is a located error before the run", "[cfd][cli][input]") {
   struct Case {
     std::string from, to, message;

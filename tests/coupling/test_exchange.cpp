@@ -61,9 +61,9 @@ TEST_CASE("exchange: the cells lose exactly the drag the particles gain") {
       REQUIRE(ex.locate(x, r) == -1);
       std::vector<ParticleView> seen(x.size());
       ex.view(cells, seen);
-      std::vector<Vec3> force(x.size()), S(nc);
+      std::vector<Vec3> force(x.size()), S(nc), D(nc);
       std::vector<double> K(nc);
-      ex.forces(cells, v, force, K, S);
+      ex.forces(cells, v, force, K, S, D);
       // The drag part of each particle's force: total minus pressure-gradient force or buoyancy.
       Vec3 particles{}, scale{};
       for (std::size_t p = 0; p < x.size(); ++p) {
@@ -74,9 +74,15 @@ TEST_CASE("exchange: the cells lose exactly the drag the particles gain") {
         particles += d;
         scale += Vec3{std::abs(d.x), std::abs(d.y), std::abs(d.z)};
       }
-      Vec3 lost{};
-      for (long c = 0; c < nc; ++c) lost += K[c] * uc[c] - S[c];
-      for (int k = 0; k < 3; ++k) CHECK(std::abs(lost[k] - particles[k]) <= 1e-12 * scale[k]);
+      Vec3 lost{}, held{};
+      for (long c = 0; c < nc; ++c) {
+        lost += K[c] * uc[c] - S[c];
+        held -= D[c];
+      }
+      for (int k = 0; k < 3; ++k) {
+        CHECK(std::abs(lost[k] - particles[k]) <= 1e-12 * scale[k]);
+        CHECK(std::abs(held[k] - particles[k]) <= 1e-12 * scale[k]);
+      }
     }
   }
 }
@@ -97,9 +103,9 @@ TEST_CASE("exchange: one particle in a uniform upflow feels its drag law at its 
     const long c = ex.weights().cells[0];
     const double eps = 1.0 - V / mesh.cell_volumes()[c];
     CHECK(ex.porosity()[c] == Approx(eps).epsilon(1e-14));
-    std::vector<Vec3> force(1), S(nc);
+    std::vector<Vec3> force(1), S(nc), D(nc);
     std::vector<double> K(nc);
-    ex.forces(cells, v, force, K, S);
+    ex.forces(cells, v, force, K, S, D);
     double beta = drag("drag/di_felice")->coefficient(DragState{eps, 1.2, 1.8e-5, 4e-3, 0.4});
     double extra = 0.0;
     if (form == PressureForm::Shared) {
@@ -112,5 +118,6 @@ TEST_CASE("exchange: one particle in a uniform upflow feels its drag law at its 
     CHECK(force[0].x == 0.0);
     CHECK(K[c] == Approx(beta).epsilon(1e-14));
     CHECK(S[c].z == Approx(-0.1 * beta).epsilon(1e-14));
+    CHECK(D[c].z == Approx(-0.4 * beta).epsilon(1e-14));
   }
 }

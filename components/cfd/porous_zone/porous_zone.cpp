@@ -555,6 +555,9 @@ class PorousZone final : public Component {
       out.push_back({"p_" + patch.name, "Pa", "area-averaged pressure on patch " + patch.name + " (relative)"});
       out.push_back({"T_" + patch.name, "K", "area-averaged temperature on patch " + patch.name});
       out.push_back({"mass_flow_" + patch.name, "kg/s", "mass flow out through patch " + patch.name});
+      out.push_back({"momentum_flow_" + patch.name, "N",
+                     "normal momentum carried out through patch " + patch.name +
+                         ": sum of the face mass flux times the face velocity along the outward normal"});
     }
     for (const auto& z : mesh_->zones()) {
       out.push_back({"porosity_" + z.name, "1", "volume-averaged porosity in cell zone " + z.name});
@@ -584,14 +587,16 @@ class PorousZone final : public Component {
         if (z.name == q.substr(pre.size())) return zone_average(z, pre.substr(0, pre.size() - 1));
     }
     if (q == "heat_into_gas") return heat_into_gas_;
-    for (const char* prefix : {"p_", "T_", "mass_flow_"}) {
+    for (const char* prefix : {"p_", "T_", "mass_flow_", "momentum_flow_"}) {
       const std::string pre(prefix);
       if (q.rfind(pre, 0) == 0 && mesh_->find_patch(q.substr(pre.size()))) {
         const fluid::Patch& patch = *mesh_->find_patch(q.substr(pre.size()));
         if (pre == "p_") return patch_average(patch, P_->boundary());
         if (pre == "T_") return patch_average(patch, T_->boundary());
         double m = 0.0;
-        for (long f = patch.start; f < patch.start + patch.size; ++f) m += flow_->mass_flux()[f];
+        for (long f = patch.start; f < patch.start + patch.size; ++f)
+          m += flow_->mass_flux()[f] *
+               (pre == "mass_flow_" ? 1.0 : dot(U_->boundary_value(f), normalized(mesh_->face_areas()[f])));
         return m;
       }
     }
@@ -848,14 +853,22 @@ class PorousZone final : public Component {
     // rest): the buoyancy of a particle is then its displaced weight, in every cell.
     const coupling::CellFluidState cells{seen_velocity(), flow_->pressure_gradient(), rho, mu};
     std::vector<double> K(mesh_->n_cells());
-    std::vector<Vec3> S(mesh_->n_cells());
-    exchange_->forces(cells, velocities_, force, K, S);
-    // Into the flow solver per unit volume: beta (u_p - u) with u_p = S / K.
+    std::vector<Vec3> S(mesh_->n_cells()), D(mesh_->n_cells());
+    exchange_->forces(cells, velocities_, force, K, S, D);
+    // Into the flow solver per unit volume: beta (u_p - u) implicit, u_p = S / K, and held
+    // beside it the difference between the drag the particles took (at the velocity they
+    // see, from the face fluxes) and that implicit form at the cell velocities of now, so
+    // that at the exchange the gas loses exactly what the bed gains (sum over cells = sum
+    // over particles) and the implicit part follows the flow within the interval.
     auto& beta = flow_->drag_coefficient();
     auto& up = flow_->drag_velocity();
+    auto& held = flow_->drag_force();
+    const auto& u = U_->cells();
     for (long c = 0; c < mesh_->n_cells(); ++c) {
-      beta[c] = K[c] / mesh_->cell_volumes()[c];
+      const double V = mesh_->cell_volumes()[c];
+      beta[c] = K[c] / V;
       up[c] = K[c] > 0.0 ? (1.0 / K[c]) * S[c] : Vec3{};
+      held[c] = (1.0 / V) * (D[c] + K[c] * u[c] - S[c]);
     }
   }
 
