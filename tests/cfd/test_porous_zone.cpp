@@ -122,6 +122,13 @@ outputs:
   - {type: checkpoint, every: 0.02 s}
 )";
 
+// Replaces the first `from` in `text` by `to`; the test fails if there is none.
+void replace_once(std::string& text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  REQUIRE(at != std::string::npos);
+  text.replace(at, from.size(), to);
+}
+
 // Every value of a column of probes.csv, row by row.
 std::vector<double> probe_column(const fs::path& csv, const std::string& column) {
   std::istringstream in(read_file(csv));
@@ -185,11 +192,7 @@ TEST_CASE("cfd/porous_zone: a scheduled inlet and the averages over a cell zone"
   // the cell-centred velocity that it acts on wiggles (+43 % in the last clear cell, +0.15 %
   // two cells in, 4e-5 four cells in; the fluxes are exact throughout).
   std::string text = kDuct;
-  auto replace = [&](const std::string& from, const std::string& to) {
-    const auto at = text.find(from);
-    REQUIRE(at != std::string::npos);
-    text.replace(at, from.size(), to);
-  };
+  auto replace = [&](const std::string& from, const std::string& to) { replace_once(text, from, to); };
   replace("time: {end: 1 s, coupling: 1 s}", "time: {end: 2 s, coupling: 0.5 s}");
   replace("cells: [60, 10, 10]", "cells: [60, 1, 1]");
   replace("zones: {block: {min: [0.1 m, 0, 0], max: [0.2 m, 0.05 m, 0.05 m]}}",
@@ -329,11 +332,7 @@ TEST_CASE("cfd/porous_zone: the momentum the gas loses is the momentum the bed g
   // momentum flows are not zero: next to the bed's edges the cell-centred velocities of the
   // collocated coupling wiggle by 1 ... 2 %, and the outlet's carries that out.)
   std::string text = kColumn;
-  auto replace = [&](const std::string& from, const std::string& to) {
-    const auto at = text.find(from);
-    REQUIRE(at != std::string::npos);
-    text.replace(at, from.size(), to);
-  };
+  auto replace = [&](const std::string& from, const std::string& to) { replace_once(text, from, to); };
   replace("time: {end: 0.04 s, coupling: 0.01 s}", "time: {end: 0.3 s, coupling: 0.01 s}");
   replace("    thermal: {temperature: 300 K, interior: {cells: 4}, heat_transfer: {correlation: gunn, void_fraction: 0.4}}\n",
           "    hold_after: 0 s\n");
@@ -405,11 +404,7 @@ TEST_CASE("cfd/porous_zone: bad input is a located error before the run", "[cfd]
 
 TEST_CASE("cfd/porous_zone: a bed held in place under an inlet that turns hot later", "[cfd][cli][hold]") {
   std::string text = kColumn;
-  auto replace = [&](const std::string& from, const std::string& to) {
-    const auto at = text.find(from);
-    REQUIRE(at != std::string::npos);
-    text.replace(at, from.size(), to);
-  };
+  auto replace = [&](const std::string& from, const std::string& to) { replace_once(text, from, to); };
   replace("time: {end: 0.04 s, coupling: 0.01 s}", "time: {end: 0.05 s, coupling: 0.01 s}");
   replace("    thermal: {temperature: 300 K,", "    hold_after: 0.02 s\n    thermal: {temperature: 300 K,");
   replace("temperature: 500 K}", "temperature: 500 K, temperature_start: 0.02 s}");
