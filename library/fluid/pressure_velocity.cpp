@@ -143,7 +143,8 @@ void FlowSolver::assemble_momentum(double dt, bool transient) {
     for (long c : z.cells)
       sp_[at(c)] -= settings_.viscosity * z.d + 0.5 * rho_[at(c)] * norm(U_->cells()[at(c)]) * z.f;
   fvm::sp(um_, geom_, sp_);
-  for (std::size_t c = 0; c < nc; ++c) body_[c] = beta_[c] * u_p_[c] + f_drag_[c] + rho_eps_[c] * settings_.gravity;
+  for (std::size_t c = 0; c < nc; ++c)
+    body_[c] = beta_[c] * u_p_[c] + f_drag_[c] + (rho_[c] * force_share(c)) * settings_.gravity;
   fvm::source(um_, geom_, body_);
 }
 
@@ -152,9 +153,9 @@ double FlowSolver::solve_momentum() {
   const auto& vol = mesh_->cell_volumes();
   update_pressure_gradient();
   // The pressure gradient joins the source for the predictor only: H(u) excludes it.
-  for (std::size_t c = 0; c < nc; ++c) um_.source()[c] -= (eps_[c] * vol[c]) * grad_p_[c];
+  for (std::size_t c = 0; c < nc; ++c) um_.source()[c] -= (force_share(c) * vol[c]) * grad_p_[c];
   const SolveReport<Vec3> r = um_.solve(*U_, *momentum_solver_, iteration_, time_);
-  for (std::size_t c = 0; c < nc; ++c) um_.source()[c] += (eps_[c] * vol[c]) * grad_p_[c];
+  for (std::size_t c = 0; c < nc; ++c) um_.source()[c] += (force_share(c) * vol[c]) * grad_p_[c];
   return std::max({r.initial_residual.x, r.initial_residual.y, r.initial_residual.z});
 }
 
@@ -175,12 +176,12 @@ double FlowSolver::correct_pressure(double dt, bool transient, double relax_p, b
   const auto& vol = m.cell_volumes();
   const Vec3 g = settings_.gravity;
   if (gravity_on_)
-    for (std::size_t c = 0; c < nc; ++c) h_[c] -= (rho_eps_[c] * vol[c]) * g;
+    for (std::size_t c = 0; c < nc; ++c) h_[c] -= (rho_[c] * force_share(c) * vol[c]) * g;
   balance_boundary_pressure();
   for (std::size_t c = 0; c < nc; ++c) {
     rau_[c] = 1.0 / a_[c];
     hbya_[c] = rau_[c] * h_[c];
-    sp_[c] = eps_[c] * m.cell_volumes()[c] * rau_[c];  // eps V / A: the velocity's response to grad p
+    sp_[c] = force_share(c) * m.cell_volumes()[c] * rau_[c];  // eps V / A: the velocity's response to grad p
   }
   for (long f = 0; f < ni; ++f) {
     const double w = geom_.weight[at(f)];

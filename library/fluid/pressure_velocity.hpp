@@ -2,6 +2,7 @@
 // collocated face-based mesh (the seed's eq. generic with Table t:values for phi = u):
 //   d(eps rho u)/dt + div(eps rho u u) = -eps grad p + div(eps mu grad u)
 //                                        + beta (u_p - u) - (mu D + rho |u| F / 2) u + eps rho g,
+// (or with grad p and rho g for a pressure the fluid carries alone: porous_pressure)
 //   d(eps rho)/dt + div(eps rho u) = 0,
 // with eps the porosity (void fraction, 1 by default), rho the density per cell (set by
 // the caller, e.g. from the thermo module; constant by default), beta >= 0 a per-cell
@@ -57,6 +58,11 @@ struct FlowSettings {
   // eps V / A (pressure_gradient() in the source); false: H / A and eps V / A
   // interpolated, linear face pressures. Both agree to O(h^2) where A is smooth.
   bool momentum_weighted_pressure = true;
+  // The share of the pressure force and of the weight the fluid carries: true, eps grad p
+  // and eps rho g (the pressure shared with the particles, "model A" of Zhou et al. 2010,
+  // J. Fluid Mech. 661, 482); false, grad p and rho g (the pressure carried by the fluid
+  // only, "model B": the particles then feel the drag over eps and their buoyancy).
+  bool porous_pressure = true;
 };
 
 struct FlowResiduals {
@@ -124,6 +130,8 @@ class FlowSolver {
   double correct_pressure(double dt, bool transient, double relax_p, bool final = false);
   double continuity_error();
   void update_pressure_gradient();
+  // eps_c with porous_pressure, else 1: the share of grad p and rho g on cell c's fluid.
+  double force_share(std::size_t c) const { return settings_.porous_pressure ? eps_[c] : 1.0; }
   void balance_boundary_pressure();
   double boundary_rho(long face) const;
   std::vector<double> boundary_pressure_gradients() const;

@@ -354,26 +354,44 @@ TEST_CASE("cfd/porous_zone: the momentum the gas loses is the momentum the bed g
           "quantities: [gas.pressure_drop, gas.porosity_all, bed.fluid_force_z, bed.kinetic_energy, "
           "gas.momentum_flow_inlet, gas.momentum_flow_outlet]");
   replace("  - {type: vtk, every: 0.02 s}\n  - {type: checkpoint, every: 0.02 s}\n", "");
-  const fs::path fs_path = write_flowsheet("held_bed", text);
-  const fs::path out = scratch("held_bed_out");
-  const auto r = run_xdem("run '" + fs_path.string() + "' -q -o '" + out.string() + "'");
-  INFO(r.output);
-  REQUIRE(r.status == 0);
-  const double area = 0.02 * 0.02, volume = area * 0.06;
-  const double dp = last_probe(out / "probes.csv", "gas.pressure_drop");
-  const double eps = last_probe(out / "probes.csv", "gas.porosity_all");
-  const double force = last_probe(out / "probes.csv", "bed.fluid_force_z");
-  // Normal momentum flows: out through the outlet along +z, "out" through the inlet along -z.
-  const double out_z = last_probe(out / "probes.csv", "gas.momentum_flow_outlet") -
-                       last_probe(out / "probes.csv", "gas.momentum_flow_inlet");
-  const double gas = area * dp - 1.2 * 9.81 * eps * volume - out_z;
-  INFO("A dp - rho g int eps - momentum out = " << gas << " N (momentum out " << out_z << " N), force on the bed "
-                                               << force << " N (porosity " << eps << ")");
-  CHECK(last_probe(out / "probes.csv", "bed.kinetic_energy") == 0.0);
-  CHECK(force > 0.1 * area * dp);  // the drag is there to compare
-  // What the balance leaves out is the viscous stress on the inlet, mu (u_1 - u_in) / delta A
-  // with the first cell's velocity 0.2 % off the inlet's: about 2e-9 N, 7e-6 of the force.
-  CHECK(force == Approx(gas).epsilon(2e-5));
+  // Both forms of the momentum equation. The particles' drag over eps and their buoyancy
+  // against grad p and rho g on the gas (fluid_only) give the same gas as the drag and
+  // -V grad p against eps grad p (shared) where every particle sees the cell that holds
+  // it (centroid): the cell sums of the two are then equal term by term. (With the kernel
+  // a particle samples the pressure gradient of neighbouring cells, and the two differ by
+  // 5e-4 here.)
+  double drop[3] = {0.0, 0.0, 0.0};
+  for (int run = 0; run < 3; ++run) {
+    std::string yaml = text;
+    if (run > 0) replace_once(yaml, "void_fraction/smoothed, width: 3 mm", "void_fraction/centroid");
+    if (run == 2) replace_once(yaml, "drag: {type: drag/beetstra}}", "drag: {type: drag/beetstra}, pressure: fluid_only}");
+    INFO((run == 0 ? "smoothed, shared" : run == 1 ? "centroid, shared" : "centroid, fluid_only"));
+    const fs::path fs_path = write_flowsheet("held_bed", yaml);
+    const fs::path out = scratch("held_bed_out");
+    const auto r = run_xdem("run '" + fs_path.string() + "' -q -o '" + out.string() + "'");
+    INFO(r.output);
+    REQUIRE(r.status == 0);
+    const double area = 0.02 * 0.02, volume = area * 0.06;
+    const double dp = last_probe(out / "probes.csv", "gas.pressure_drop");
+    const double eps = last_probe(out / "probes.csv", "gas.porosity_all");
+    const double force = last_probe(out / "probes.csv", "bed.fluid_force_z");
+    // Normal momentum flows: out through the outlet along +z, "out" through the inlet along -z.
+    const double out_z = last_probe(out / "probes.csv", "gas.momentum_flow_outlet") -
+                         last_probe(out / "probes.csv", "gas.momentum_flow_inlet");
+    const double gas = area * dp - 1.2 * 9.81 * eps * volume - out_z;
+    INFO("A dp - rho g int eps - momentum out = " << gas << " N (momentum out " << out_z << " N), force on the bed "
+                                                 << force << " N (porosity " << eps << ")");
+    CHECK(last_probe(out / "probes.csv", "bed.kinetic_energy") == 0.0);
+    CHECK(force > 0.1 * area * dp);  // the drag is there to compare
+    // What the balance leaves out is the viscous stress on the inlet, mu (u_1 - u_in) / delta A
+    // with the first cell's velocity 0.2 % off the inlet's: about 2e-9 N, 7e-6 of the force.
+    CHECK(force == Approx(gas).epsilon(2e-5));
+    drop[run] = dp;
+  }
+  INFO("pressure drop with centroid: shared " << drop[1] << " Pa, fluid_only " << drop[2] << " Pa");
+  // Up to what the forms do differently inside the gas: its cell velocities (and so the
+  // momentum the outlet carries and the inlet's viscous stress, each about 1e-5 of the drop).
+  CHECK(drop[2] == Approx(drop[1]).epsilon(1e-5));
 }
 
 TEST_CASE("cfd/porous_zone: bad input is a located error before the run", "[cfd][cli][input]") {

@@ -110,8 +110,9 @@ std::shared_ptr<Schema> coupling_schema() {
   s->map("void_fraction", "the void-fraction scheme (default {type: void_fraction/divided})");
   s->map("drag", "the drag law (default {type: drag/beetstra})");
   s->choice("pressure", {"shared", "fluid_only"},
-            "shared: the fluid carries eps grad p and the particles feel -V grad p; fluid_only: the particles feel "
-            "the drag divided by eps and the buoyancy")
+            "shared: the fluid carries eps grad p and eps rho g, the particles feel the drag and -V grad p; "
+            "fluid_only: the fluid carries grad p and rho g, the particles feel the drag divided by eps and their "
+            "buoyancy")
       .defaults("shared");
   return s;
 }
@@ -290,6 +291,9 @@ class PorousZone final : public Component {
     const auto g = p.vector("gravity");
     gravity_ = Vec3{g[0], g[1], g[2]};
     fs.gravity = gravity_;
+    // fluid_only: the fluid carries grad p and rho g whole (the particles feel the drag over
+    // eps and their buoyancy, ParticleFluidExchange); shared: eps grad p and eps rho g.
+    fs.porous_pressure = p.nested("coupling").string("pressure") == "shared";
     fs.relax_u = p.quantity("relaxation_velocity");
     fs.relax_p = p.quantity("relaxation_pressure");
     fs.tolerance_u = p.quantity("tolerance_velocity");
