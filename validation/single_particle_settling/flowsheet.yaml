@@ -3,9 +3,14 @@
 # c (2 mm, 0.0021 Pa s, Re 213). Each column is a cfd/porous_zone one cell across, five
 # diameters wide and five high per cell (the fluid cell several particle diameters
 # wide, as the unresolved coupling requires), with a particles/bed of one particle: the
-# zone gives the particle the drag of Schiller & Naumann at the cell's velocity and the
-# pressure force (buoyancy) of the shared pressure; the particle gives its drag back to
-# the cell. The coupling interval is below a twentieth of each sphere's relaxation time.
+# zone gives the particle the drag of Schiller & Naumann at the fluid velocity around it
+# and the pressure force (buoyancy) of the shared pressure; the particle gives its drag
+# back to the fluid. The particle's volume and forces are spread over the cells by a
+# Gaussian kernel as wide as a cell (void_fraction/smoothed, width = cell size), so that
+# its porosity and its reaction move smoothly from cell to cell: with the volume split
+# only among the cells the sphere overlaps (void_fraction/divided) each crossing of a cell
+# face kicks the settling velocity by up to 4 % (README). The coupling interval is below
+# a twentieth of each sphere's relaxation time.
 flowsheet: single_particle_settling
 description: Terminal velocity of single spheres against Schiller-Naumann at Re 0.1, 10 and 200
 time: {end: 0.4 s, coupling: 0.05 ms}
@@ -28,7 +33,7 @@ components:
     energy: false
     mode: transient
     time_step: 0.05 ms
-    coupling: {void_fraction: {type: void_fraction/divided}, drag: {type: drag/schiller_naumann}, pressure: shared}
+    coupling: {void_fraction: {type: void_fraction/smoothed, width: 5 mm}, drag: {type: drag/schiller_naumann}, pressure: shared}
     boundaries:
       top: {type: outlet}
       xmin: {type: wall}
@@ -54,7 +59,7 @@ components:
     energy: false
     mode: transient
     time_step: 0.5 ms
-    coupling: {void_fraction: {type: void_fraction/divided}, drag: {type: drag/schiller_naumann}, pressure: shared}
+    coupling: {void_fraction: {type: void_fraction/smoothed, width: 10 mm}, drag: {type: drag/schiller_naumann}, pressure: shared}
     boundaries:
       top: {type: outlet}
       xmin: {type: wall}
@@ -80,7 +85,7 @@ components:
     energy: false
     mode: transient
     time_step: 0.5 ms
-    coupling: {void_fraction: {type: void_fraction/divided}, drag: {type: drag/schiller_naumann}, pressure: shared}
+    coupling: {void_fraction: {type: void_fraction/smoothed, width: 10 mm}, drag: {type: drag/schiller_naumann}, pressure: shared}
     boundaries:
       top: {type: outlet}
       xmin: {type: wall}

@@ -72,8 +72,8 @@ def main():
         assert abs(rows[-1][1] - vt) < 1e-6 * vt, (name, rows[-1][1], vt)
         t_from = next(t for t, v in rows if v >= 0.999 * vt)
         with open(f"data/settling_{name}.csv", "w") as out:
-            out.write(f"# analytic: Newton's law for a {d*1e3:g} mm sphere ({RHO_P:g} kg/m3) settling in a liquid "
-                      f"({RHO_F:g} kg/m3, {mu:g} Pa s) with the drag of Schiller & Naumann (1933), no added mass; "
+            out.write(f"# correlation: Newton's law for a {d*1e3:g} mm sphere ({RHO_P:g} kg/m3) settling in a liquid "
+                      f"({RHO_F:g} kg/m3, {mu:g} Pa s) with the drag of Schiller & Naumann (1933), no added mass, integrated by RK4; "
                       f"terminal velocity {vt:.6g} m/s, Re = {re:.4g}; written by make_reference.py\n")
             out.write("time [s],vz [m/s]\n")
             for t, v in rows:
