@@ -35,7 +35,8 @@ FlowSolver::FlowSolver(const Mesh& mesh, VectorField& U, ScalarField& p, FlowSet
     v->assign(nc, 0.0);
   std::fill(rho_.begin(), rho_.end(), settings_.density);
   std::fill(eps_.begin(), eps_.end(), 1.0);
-  for (auto* v : {&u_p_, &h_, &hbya_, &grad_p_, &body_}) v->assign(nc, Vec3{});
+  for (auto* v : {&u_p_, &h_, &hbya_, &grad_p_, &body_, &s_mu_}) v->assign(nc, Vec3{});
+  s_m_.assign(nc, 0.0);
   grad_u_.assign(nc, GradOf<Vec3>{});
   for (auto* v : {&mflux_, &phi_hbya_, &d_face_, &mu_face_, &p_flux_}) v->assign(nf, 0.0);
   rho_b_.assign(at(mesh.n_faces() - mesh.n_internal_faces()), settings_.density);
@@ -81,6 +82,12 @@ void FlowSolver::add_porous_zone(const std::string& zone, double d, double f) {
     names.push_back(z.name);
   }
   throw InputError({mesh_->source()}, "porous zone: the mesh has no cell zone '" + zone + "'; " + suggest(zone, names));
+}
+
+bool FlowSolver::has_mass_source() const {
+  for (std::size_t c = 0; c < s_m_.size(); ++c)
+    if (s_m_[c] != 0.0 || s_mu_[c].x != 0.0 || s_mu_[c].y != 0.0 || s_mu_[c].z != 0.0) return true;
+  return false;
 }
 
 // The initial mass flux: the interpolated velocity (boundary values on the boundary).
@@ -129,11 +136,15 @@ void FlowSolver::assemble_momentum(double dt, bool transient) {
       fvm::ddt(um_, geom_, rho_eps_, rho_eps_old_, *U_, dt);
   }
   fvm::div(um_, geom_, mflux_, *U_, grad_u_, convection_);
+  const bool sources = has_mass_source();
   if (!transient) {
     // Steady: take out u div(mass flux), which vanishes only at convergence, so that the
-    // matrix stays diagonally dominant while the fluxes are not yet conservative.
+    // matrix stays diagonally dominant while the fluxes are not yet conservative (with
+    // released mass, u (div(mass flux) - S_m V): the error of continuity, not its source).
     fvc::div(geom_, mflux_, div_);
     for (std::size_t c = 0; c < nc; ++c) sp_[c] = div_[c] / m.cell_volumes()[c];
+    if (sources)
+      for (std::size_t c = 0; c < nc; ++c) sp_[c] -= s_m_[c];
     fvm::sp(um_, geom_, sp_);
   }
   fvm::laplacian(um_, geom_, mu_face_, *U_, &grad_u_);
@@ -144,6 +155,8 @@ void FlowSolver::assemble_momentum(double dt, bool transient) {
       sp_[at(c)] -= settings_.viscosity * z.d + 0.5 * rho_[at(c)] * norm(U_->cells()[at(c)]) * z.f;
   fvm::sp(um_, geom_, sp_);
   for (std::size_t c = 0; c < nc; ++c) body_[c] = beta_[c] * u_p_[c] + rho_eps_[c] * settings_.gravity;
+  if (sources)
+    for (std::size_t c = 0; c < nc; ++c) body_[c] += s_mu_[c];
   fvm::source(um_, geom_, body_);
 }
 
@@ -224,6 +237,7 @@ double FlowSolver::correct_pressure(double dt, bool transient, double relax_p, b
   bool p_fixed_somewhere = false;
   for (std::size_t pi = 0; pi < m.patches().size(); ++pi) p_fixed_somewhere |= p_->bc(static_cast<int>(pi)).fixes_value();
   p_prev_ = p_->cells();
+  const bool sources = has_mass_source();
   double first_residual = 0.0;
   const int n_nonorth = std::max(0, settings_.non_orthogonal_correctors);
   for (int k = 0; k <= n_nonorth; ++k) {
@@ -233,6 +247,7 @@ double FlowSolver::correct_pressure(double dt, bool transient, double relax_p, b
     for (std::size_t c = 0; c < nc; ++c) {
       pm_.source()[c] -= div_[c];
       if (transient) pm_.source()[c] -= (rho_eps_[c] - rho_eps_old_[c]) * m.cell_volumes()[c] / dt;
+      if (sources) pm_.source()[c] += s_m_[c] * m.cell_volumes()[c];
     }
     if (!p_fixed_somewhere) pm_.set_reference(settings_.pressure_reference_cell, settings_.pressure_reference);
     const SolveReport<double> r = pm_.solve(*p_, final ? *pressure_final_solver_ : *pressure_solver_, iteration_, time_);
@@ -307,6 +322,8 @@ double FlowSolver::continuity_error() {
   const Mesh& m = *mesh_;
   const long ni = m.n_internal_faces();
   fvc::div(geom_, mflux_, div_);
+  if (has_mass_source())
+    for (std::size_t c = 0; c < div_.size(); ++c) div_[c] -= s_m_[c] * m.cell_volumes()[c];
   double err = 0.0, scale = 0.0;
   for (double d : div_) err += std::abs(d);
   for (long f = ni; f < m.n_faces(); ++f) scale += std::abs(mflux_[at(f)]);

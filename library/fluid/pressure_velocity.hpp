@@ -2,7 +2,8 @@
 // collocated face-based mesh (the seed's eq. generic with Table t:values for phi = u):
 //   d(eps rho u)/dt + div(eps rho u u) = -eps grad p + div(eps mu grad u)
 //                                        + beta (u_p - u) - (mu D + rho |u| F / 2) u + eps rho g,
-//   d(eps rho)/dt + div(eps rho u) = 0,
+//   d(eps rho)/dt + div(eps rho u) = S_m,
+// (+ S_m u_m in the momentum equation: mass released by particles with their velocity),
 // with eps the porosity (void fraction, 1 by default), rho the density per cell (set by
 // the caller, e.g. from the thermo module; constant by default), beta >= 0 a per-cell
 // implicit drag coefficient towards the particle velocity u_p (the coupling sets both),
@@ -83,6 +84,12 @@ class FlowSolver {
   std::vector<double>& porosity() { return eps_; }
   std::vector<double>& drag_coefficient() { return beta_; }  // kg/(m3 s)
   std::vector<Vec3>& drag_velocity() { return u_p_; }        // m/s
+  // Mass released into the fluid per cell, kg/(m3 s) (the particles' gas: continuity
+  // becomes d(eps rho)/dt + div(eps rho u) = S_m), and the momentum it brings, N/m3 (S_m
+  // times the velocity it arrives with, explicit). Zero by default; with both zero the
+  // equations are exactly those without sources.
+  std::vector<double>& mass_source() { return s_m_; }
+  std::vector<Vec3>& momentum_source() { return s_mu_; }
   // The Darcy-Forchheimer resistance on the cell zone `zone`; throws InputError if the
   // mesh has no such zone.
   void add_porous_zone(const std::string& zone, double d, double f);
@@ -122,6 +129,7 @@ class FlowSolver {
   double boundary_rho(long face) const;
   std::vector<double> boundary_pressure_gradients() const;
   void flux_from_velocity();
+  bool has_mass_source() const;
 
   const Mesh* mesh_;
   VectorField* U_;
@@ -144,7 +152,8 @@ class FlowSolver {
   bool gravity_on_ = false;
   // Per cell.
   std::vector<double> rho_, eps_, beta_, rho_eps_, rho_eps_old_, rho_eps_old_old_, a_, rau_, sp_, div_, p_prev_, d_cell_;
-  std::vector<Vec3> u_p_, h_, hbya_, grad_p_, body_;
+  std::vector<double> s_m_;
+  std::vector<Vec3> u_p_, h_, hbya_, grad_p_, body_, s_mu_;
   std::vector<GradOf<Vec3>> grad_u_;
   // Per face.
   std::vector<double> rho_b_;

@@ -43,6 +43,7 @@ SolveReport<double> ScalarTransport::pass(const std::vector<double>& mass_flux, 
   for (std::size_t c = 0; c < div_.size(); ++c) {
     double error = div_[c];
     if (dt > 0.0) error += (capacity_[c] - capacity_old_[c]) * vol[c] / dt;
+    if (!s_m_.empty()) error -= flux_factor_[c] * s_m_[c] * vol[c];
     m_.diag()[c] -= error;
   }
   fvm::laplacian(m_, *g_, face_gamma_, *phi_, &grad_);
@@ -71,6 +72,13 @@ SolveReport<double> ScalarTransport::advance(const std::vector<double>& mass_flu
   for (int k = 0; k < std::max(1, corrections); ++k) r = pass(mass_flux, dt, k);
   capacity_old_ = capacity_;
   return r;
+}
+
+void ScalarTransport::diffusion_flux(std::vector<double>& flux) {
+  fvc::interpolate(*g_, diffusivity_, face_gamma_);
+  fvc::grad(*g_, *phi_, grad_);
+  flux.resize(face_gamma_.size());
+  fvm::laplacian_flux(*g_, face_gamma_, *phi_, &grad_, flux);
 }
 
 std::vector<double> ScalarTransport::save_state() const {

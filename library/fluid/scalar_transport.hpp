@@ -30,6 +30,12 @@ class ScalarTransport {
   std::vector<double>& diffusivity() { return diffusivity_; }
   std::vector<double>& source() { return s_c_; }
   std::vector<double>& source_coefficient() { return s_p_; }
+  // The mass the flow solver's continuity receives per cell, kg/(m3 s) (FlowSolver::
+  // mass_source): the continuity error taken out below is then d(capacity)/dt + div(s m)
+  // - s S_m, so that the equation solved stays the conservative one with the sources
+  // given here (a released species' own mass in source(), not its share of S_m again).
+  // Empty (the default): none.
+  std::vector<double>& mass_source() { return s_m_; }
 
   // Steady: up to `max_iterations` deferred-correction passes, until the normalised
   // residual is below `tolerance`; returns the last pass's report.
@@ -38,6 +44,11 @@ class ScalarTransport {
   // One Euler step of dt (the capacity's old value is the one of the previous step),
   // with `corrections` passes of the deferred corrections.
   SolveReport<double> advance(const std::vector<double>& mass_flux, double dt, int corrections = 2);
+
+  // The diffusive face fluxes Gamma_f (grad phi)_f . S_f of the current field (kg/s for a
+  // mass fraction; owner to neighbour, outward on the boundary): with the convective
+  // m_f phi_b they give what crosses a patch.
+  void diffusion_flux(std::vector<double>& flux);
 
   // What the next step depends on (the field's values, the capacity of the last step) as
   // doubles, and back: a restart continues bit for bit. Throws std::invalid_argument for a
@@ -52,7 +63,7 @@ class ScalarTransport {
   ConvectionScheme scheme_;
   std::unique_ptr<LinearSolver> solver_;
   FvMatrix<double> m_;
-  std::vector<double> capacity_, capacity_old_, flux_factor_, diffusivity_, s_c_, s_p_;
+  std::vector<double> capacity_, capacity_old_, flux_factor_, diffusivity_, s_c_, s_p_, s_m_;
   std::vector<double> face_flux_, face_gamma_, div_;
   std::vector<Vec3> grad_;
   bool started_ = false;

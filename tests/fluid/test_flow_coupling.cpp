@@ -2,7 +2,8 @@
 // a restart that continues bit for bit; a porous zone (Darcy-Forchheimer) and a per-cell
 // drag coefficient against their analytic pressure drops in plug flow; the energy
 // equation carried by the mass fluxes, with a density that follows the temperature
-// (ideal gas), against the energy and mass balances of heated plug flow.
+// (ideal gas), against the energy and mass balances of heated plug flow; released mass
+// (continuity, momentum and a species with a source) against the analytic plug flow.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -210,6 +211,65 @@ TEST_CASE("heated plug flow with an ideal-gas density: energy and mass balances"
   CHECK(max_u_err < 5e-3);  // measured 4.7e-3, in the first cell; 1e-4 in the middle
   CHECK(heat_out == Approx(q * mesh.total_volume()).epsilon(1e-8));
   CHECK(m_out == Approx(m_in).epsilon(1e-8));
+}
+
+TEST_CASE("released mass: continuity, momentum and the released species in plug flow", "[fluid][simple][species]") {
+  // Gas of constant density rho enters at the mass flux G0 = rho u_in per area; a uniform
+  // source s [kg/(m3 s)] of a species A, released at rest, adds to it, so that
+  //   G(x) = G0 + s x                        (continuity with the source),
+  //   Y_A(x) = s x / (G0 + s x)              (A's balance d(G Y)/dx = s, no diffusion),
+  //   p(x) = (G(L)^2 - G(x)^2) / rho         (d(G u)/dx = -dp/dx, u = G / rho: the gas
+  //                                           released at rest is accelerated by the pressure).
+  const long nx = 40;
+  const Mesh mesh = plug_channel(nx);
+  const double rho = 1.2, u_in = 0.2, s_m = 0.1, G0 = rho * u_in;
+  VectorField U(mesh, "U", "m/s", Vec3{u_in, 0, 0});
+  ScalarField p(mesh, "p", "Pa");
+  ScalarField Y(mesh, "Y_A", "1", 0.0);
+  plug_conditions(U, p, u_in);
+  Y.set_bc("xmin", std::make_unique<FixedValue<double>>(0.0));
+  Y.correct_boundary();
+  FlowSolver flow(mesh, U, p, plug_settings(rho, 1.8e-5));
+  std::fill(flow.mass_source().begin(), flow.mass_source().end(), s_m);
+  ScalarTransport species(flow.geometry(), Y, "van_leer");
+  std::fill(species.capacity().begin(), species.capacity().end(), rho);
+  std::fill(species.source().begin(), species.source().end(), s_m);
+  species.mass_source().assign(mesh.cell_volumes().size(), s_m);
+  FlowResiduals r;
+  for (int it = 0; it < 3000; ++it) {
+    r = flow.simple_iteration();
+    species.solve_steady(flow.mass_flux(), 1e-12, 3);
+    if (r.converged && it > 5) break;
+  }
+  REQUIRE(r.converged);
+  const Patch& out = *mesh.find_patch("xmax");
+  double m_out = 0.0, a_out = 0.0;
+  for (long k = 0; k < out.size; ++k) {
+    const auto f = static_cast<std::size_t>(out.start + k);
+    m_out += flow.mass_flux()[f];
+    a_out += flow.mass_flux()[f] * Y.boundary_value(out.start + k);
+  }
+  const double area = 0.1 * 0.1, L = 1.0, GL = G0 + s_m * L;
+  // Away from the first and last cells, where the inlet's fixed value and the outlet's zero
+  // gradient meet a profile that is not flat (there Y is off by up to 2.6e-3 and u by 1.1e-3
+  // m/s, but what crosses the patches is exact).
+  double y_err = 0.0, p_err = 0.0, u_err = 0.0;
+  for (std::size_t c = 0; c < Y.cells().size(); ++c) {
+    const double x = mesh.cell_centres()[c].x, G = G0 + s_m * x;
+    if (x < 0.1 || x > 0.9) continue;
+    y_err = std::max(y_err, std::abs(Y.cells()[c] - s_m * x / G));
+    p_err = std::max(p_err, std::abs(p.cells()[c] - (GL * GL - G * G) / rho));
+    u_err = std::max(u_err, std::abs(U.cells()[c].x - G / rho));
+  }
+  std::printf("released mass in plug flow: %ld iterations; out %.10g kg/s (G(L) A %.10g), A out %.10g kg/s (s V %.10g); "
+              "max |Y - exact| %.2e, max |p - exact| %.2e Pa of %.4g, max |u - G/rho| %.2e m/s\n",
+              r.iteration, m_out, GL * area, a_out, s_m * mesh.total_volume(), y_err, p_err, (GL * GL - G0 * G0) / rho,
+              u_err);
+  CHECK(m_out == Approx(GL * area).epsilon(1e-8));
+  CHECK(a_out == Approx(s_m * mesh.total_volume()).epsilon(1e-8));
+  CHECK(y_err < 5e-5);                                  // measured 2.4e-5 (of Y up to 0.29)
+  CHECK(p_err < 5e-3 * (GL * GL - G0 * G0) / rho);      // measured 2.9e-3 of the drop
+  CHECK(u_err < 5e-4 * u_in);                           // measured 2.6e-4
 }
 
 TEST_CASE("PISO: the transient cavity reaches Ghia's Re = 100 profile; a restart continues bit for bit",
