@@ -4,3 +4,9 @@ xdem_add_test(test_porous_zone SOURCES test_porous_zone.cpp LIBS xdem_io VTK::Co
 vtk_module_autoinit(TARGETS test_porous_zone MODULES VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
 add_dependencies(test_porous_zone xdem)
 target_compile_definitions(test_porous_zone PRIVATE XDEM_BINARY="$<TARGET_FILE:xdem>")
+# cfd/porous_zone with species: a composition carried through a duct, the released vapour of
+# drying particles conserved from particles to cells to the outlet, restart, bad input.
+xdem_add_test(test_zone_species SOURCES test_zone_species.cpp LIBS xdem_io VTK::CommonCore VTK::CommonDataModel VTK::IOXML LABEL cli)
+vtk_module_autoinit(TARGETS test_zone_species MODULES VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
+add_dependencies(test_zone_species xdem)
+target_compile_definitions(test_zone_species PRIVATE XDEM_BINARY="$<TARGET_FILE:xdem>")

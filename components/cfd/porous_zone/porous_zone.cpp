@@ -1,5 +1,6 @@
 #include "components/cfd/porous_zone/porous_zone.hpp"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -21,7 +22,9 @@
 #include "io/checkpoint.hpp"
 #include "io/text_files.hpp"
 #include "io/volume_vtk_writer.hpp"
+#include "thermo/constants.hpp"
 #include "thermo/fluid.hpp"
+#include "thermo/gas_mixture.hpp"
 #include "thermo/property_curve.hpp"
 #include "thermo/species.hpp"
 
@@ -41,6 +44,7 @@ struct BoundarySetting {
   double pressure = 0.0;                  // Pa relative to the operating pressure (outlet)
   std::optional<double> temperature;      // K (inlet: required with energy; wall: fixed T)
   double temperature_start = 0.0;         // s: an inlet's temperature holds from then on
+  std::map<std::string, double> composition;  // inlet: mole fractions (empty: the fluid's)
 };
 
 std::shared_ptr<Schema> boundary_schema() {
@@ -59,6 +63,8 @@ std::shared_ptr<Schema> boundary_schema() {
               "temperature (hot gas switched on once a bed has settled)")
       .defaults("0 s")
       .min(0.0);
+  s->map("composition", "inlet of a zone that carries species: mole fractions of the gas entering, summing to 1, e.g. "
+                        "{N2: 0.78, O2: 0.21, H2O: 0.01} (default: the fluid's composition)");
   return s;
 }
 
@@ -70,8 +76,42 @@ std::shared_ptr<Schema> fluid_schema() {
   s->quantity("viscosity", "Pa s", "constant dynamic viscosity").positive();
   s->quantity("heat_capacity", "J/(kg K)", "constant heat capacity").defaults("1005 J/kg/K").positive();
   s->quantity("conductivity", "W/(m K)", "constant thermal conductivity").defaults("0.026 W/m/K").positive();
+  s->map("composition", "with a 'name': mole fractions of the gas mixture, summing to 1, whose species the zone carries "
+                        "(mass fractions transported; density, heat capacity and conductivity per cell from the "
+                        "composition), e.g. {N2: 0.78, O2: 0.21, H2O: 0.01}; a species the particles release needs an "
+                        "entry (0 allowed)");
+  s->quantity("diffusivity", "m2/s",
+              "the species' diffusivity in the gas (default: the mixture-averaged coefficient of each species from "
+              "the thermo module at each cell's temperature, pressure and composition)")
+      .positive();
   return s;
 }
+
+// Mole fractions of a gas, {species: fraction}: each in [0, 1], summing to 1 within 1e-6
+// (a composition that does not is a typing error, not something to normalise away), and,
+// with `valid`, only those species.
+std::map<std::string, double> read_mole_fractions(const Config& node, const std::vector<std::string>* valid) {
+  if (!node.is_map() || node.keys().empty())
+    node.fail("a composition is a map of mole fractions, e.g. {N2: 0.79, O2: 0.21}");
+  std::map<std::string, double> x;
+  double sum = 0.0;
+  for (const auto& key : node.keys()) {
+    if (valid && std::find(valid->begin(), valid->end(), key) == valid->end())
+      throw InputError(node.key_location(key), "the zone does not carry species '" + key +
+                                                   "' (its species are those of fluid.composition); " + suggest(key, *valid));
+    const double v = node[key].number();
+    if (!(v >= 0.0 && v <= 1.0)) node[key].fail("a mole fraction lies in [0, 1], not " + io::format_double(v));
+    x[key] = v;
+    sum += v;
+  }
+  if (std::abs(sum - 1.0) > 1e-6)
+    node.fail("the mole fractions sum to " + io::format_double(sum) + ", not 1");
+  return x;
+}
+
+constexpr const char* kConstantNoSpecies =
+    "a constant-property fluid carries no species: its density and heat capacity do not follow a composition. "
+    "Give the gas by name with its mole fractions, fluid: {name: air, composition: {N2: 0.79, O2: 0.21}}";
 
 std::shared_ptr<Schema> solver_schema(const char* type, const char* preconditioner, const char* relative) {
   auto s = std::make_shared<Schema>();
@@ -123,9 +163,22 @@ struct ZoneSurroundings final : SurroundingsData {
   const coupling::CellLocator* locator = nullptr;
   std::vector<FluidSample> cells;
   std::shared_ptr<const thermo::Fluid> model;
-  std::vector<std::string> no_species;
+  std::vector<std::string> gas_species;  // the zone's species (none for a zone without)
+  std::vector<double> mole_fractions;    // per cell, cell c's at [c * S, (c + 1) * S)
+  std::vector<double> mean_composition;  // of the fluid as given (composition())
 
-  FluidSample at(const Position& x) const override {
+  FluidSample at(const Position& x) const override { return cells[cell_of(x)]; }
+  void sample(std::span<const Position> positions, std::span<FluidSample> out,
+              std::span<double> x) const override {
+    const std::size_t S = gas_species.size();
+    for (std::size_t i = 0; i < positions.size(); ++i) {
+      const std::size_t c = cell_of(positions[i]);
+      out[i] = cells[c];
+      if (!x.empty())
+        for (std::size_t k = 0; k < S; ++k) x[i * S + k] = mole_fractions[c * S + k];
+    }
+  }
+  std::size_t cell_of(const Position& x) const {
     const long c = locator->find(Vec3{x[0], x[1], x[2]});
     if (c < 0) {
       std::ostringstream where;
@@ -133,15 +186,16 @@ struct ZoneSurroundings final : SurroundingsData {
       throw SimulationError(component, "surroundings", where.str(), time,
                             "a particle asked for the fluid state outside every cell of the zone's mesh");
     }
-    return cells[static_cast<std::size_t>(c)];
+    return static_cast<std::size_t>(c);
   }
-  const std::vector<std::string>& species() const override { return no_species; }
+  const std::vector<std::string>& species() const override { return gas_species; }
+  std::vector<double> composition() const override { return mean_composition; }
   const thermo::Fluid& fluid() const override { return *model; }
 };
 
 // The coupling stages a zone times (CFDEMcoupling's split): where the run's time goes.
-enum Stage { kLocate, kForces, kDeposit, kFlow, kEnergy, kStages };
-constexpr const char* kStageNames[kStages] = {"locate and weigh", "forces", "deposit", "flow", "energy"};
+enum Stage { kLocate, kForces, kDeposit, kFlow, kEnergy, kSpecies, kStages };
+constexpr const char* kStageNames[kStages] = {"locate and weigh", "forces", "deposit", "flow", "energy", "species"};
 
 // Adds the wall time of its scope to one stage's total.
 class StageTimer {
@@ -166,14 +220,24 @@ class PorousZone final : public Component {
     if (fp.given("name")) {
       if (fp.given("density") || fp.given("viscosity"))
         fp.fail("name", "give either a fluid 'name' or constant 'density' and 'viscosity', not both");
+      std::map<std::string, double> composition;
+      if (fp.given("composition")) composition = read_mole_fractions(fp.node("composition"), nullptr);
       try {
-        model_ = thermo::make_fluid(*ctx.species, fp.string("name"), {}, fp.location("name"));
+        model_ = thermo::make_fluid(*ctx.species, fp.string("name"), composition,
+                                    fp.location(composition.empty() ? "name" : "composition"));
       } catch (const InputError& e) {
         if (e.where().known()) throw;
         fp.fail("name", e.message());
       }
       variable_density_ = model_->is_gas();
+      if (!composition.empty()) mixture_ = dynamic_cast<const thermo::GasMixture*>(model_.get());
+      if (fp.given("diffusivity")) {
+        if (!mixture_) fp.fail("diffusivity", "a 'diffusivity' is that of the species: give the fluid a 'composition'");
+        diffusivity_ = fp.quantity("diffusivity");
+      }
     } else {
+      if (fp.given("composition")) fp.fail("composition", kConstantNoSpecies);
+      if (fp.given("diffusivity")) fp.fail("diffusivity", kConstantNoSpecies);
       if (!fp.given("density") || !fp.given("viscosity"))
         p.fail("fluid", "the fluid needs a 'name' (e.g. air) or a constant 'density' and 'viscosity'");
       thermo::FluidProperties props;
@@ -221,6 +285,17 @@ class PorousZone final : public Component {
       if (b.given("temperature_start") && s.kind != BoundaryKind::Inlet)
         b.fail("temperature_start", "only an inlet takes a 'temperature_start'");
       s.temperature_start = b.quantity("temperature_start");
+      if (b.given("composition")) {
+        if (s.kind != BoundaryKind::Inlet) b.fail("composition", "only an inlet takes a 'composition'");
+        if (!mixture_) {
+          if (fp.given("name"))
+            b.fail("composition", "the zone carries no species: give the fluid its mole fractions, fluid: {name: " +
+                                      fp.string("name") + ", composition: {...}}");
+          b.fail("composition", kConstantNoSpecies);
+        }
+        const auto valid = mixture_->species_names();
+        s.composition = read_mole_fractions(b.node("composition"), &valid);
+      }
       if (s.kind == BoundaryKind::Empty) patch_types[name] = "empty";
       if (s.kind == BoundaryKind::Wall) patch_types[name] = "wall";
       boundaries_[name] = s;
@@ -282,6 +357,7 @@ class PorousZone final : public Component {
     U_->correct_boundary();
     P_->correct_boundary();
     T_->correct_boundary();
+    setup_species_fields();
 
     // The flow solver.
     fluid::FlowSettings fs;
@@ -324,6 +400,7 @@ class PorousZone final : public Component {
       // A TVD scheme keeps the temperature within its bounds (no new extrema).
       energy_ = std::make_unique<fluid::ScalarTransport>(flow_->geometry(), *T_, "van_leer");
     }
+    setup_species_equations();
     update_properties();
 
     // Coupling to particles.
@@ -360,13 +437,18 @@ class PorousZone final : public Component {
       f.pressure = p_op_ + P_->cells()[c];
       const Vec3 u = u_seen[c];
       f.velocity = {u.x, u.y, u.z};
-      const auto props = model_->properties(f.temperature, f.pressure);
+      const auto props = cell_properties(c);
       f.density = flow_->density()[c];
       f.cp = props.cp;
       f.viscosity = flow_->settings().viscosity;
       f.conductivity = props.conductivity;
       f.radiation_temperature = f.temperature;
       f.porosity = flow_->porosity()[c];  // U is interstitial: the bed correlations want eps U
+    }
+    if (mixture_) {
+      s->gas_species = species_;
+      s->mole_fractions = x_cells_;
+      s->mean_composition = mixture_->mole_fractions();
     }
     return s;
   }
@@ -431,35 +513,23 @@ class PorousZone final : public Component {
         pending_gt_.assign(nc, 0.0);
       }
       StageTimer timer(seconds_[kDeposit]);
-      const bool same = coupled_ && s.positions.size() == positions_.size();
-      if (same) {
-        exchange_->deposit(s.heat, pending_heat_);
-        if (implicit) {
-          exchange_->deposit(s.conductance, pending_conductance_);
-          exchange_->deposit(GT, pending_gt_);
-        }
-      } else {
-        for (std::size_t i = 0; i < s.positions.size(); ++i) {
-          const auto& x = s.positions[i];
-          const long c = exchange_->locator().find(Vec3{x[0], x[1], x[2]});
-          if (c < 0) {
-            std::ostringstream where;
-            where << "(" << x[0] << ", " << x[1] << ", " << x[2] << ") m";
-            throw SimulationError(name(), "heat source", where.str(), time_, "a particle's heat arrives outside every cell");
-          }
-          pending_heat_[static_cast<std::size_t>(c)] += s.heat[i];
-          if (implicit) {
-            pending_conductance_[static_cast<std::size_t>(c)] += s.conductance[i];
-            pending_gt_[static_cast<std::size_t>(c)] += GT[i];
-          }
-        }
+      const coupling::ParticleCellWeights& w = source_weights(s);
+      const double heat_before = sum(pending_heat_);
+      coupling::deposit(w, s.heat, pending_heat_);
+      heat_deposited_ += sum(pending_heat_) - heat_before;
+      if (implicit) {
+        coupling::deposit(w, s.conductance, pending_conductance_);
+        coupling::deposit(w, GT, pending_gt_);
       }
       heat_received_ += s.total_heat();
       const double m = s.total_mass();
       mass_received_ += m;
-      if (m != 0.0 && !warned_mass_) {
+      if (mixture_) {
+        deposit_mass(s, w);
+      } else if (m != 0.0 && !warned_mass_) {
         log::warning(name() + ": the particles release mass (" + std::to_string(m) +
-                     " kg this exchange); the zone does not carry species yet: it is tallied, not transported");
+                     " kg this exchange); the zone carries no species (fluid: {name, composition} would): it is "
+                     "tallied, not transported");
         warned_mass_ = true;
       }
       return;
@@ -497,6 +567,13 @@ class PorousZone final : public Component {
         src[c] = (q + (implicit ? pending_gt_[c] : 0.0)) / V;
         sp[c] = implicit ? -pending_conductance_[c] / V : 0.0;
       }
+      released_enthalpy_sources(interval);
+    }
+    set_mass_sources(interval);
+    if (mixture_ && held_start_.empty()) {
+      // The gas as the first step's continuity starts from it (the particles' porosity in).
+      take_inventory(held_start_);
+      held_now_ = held_start_;
     }
     if (steady_) {
       solve_time_ = t + interval;
@@ -515,6 +592,9 @@ class PorousZone final : public Component {
         set_energy_coefficients();
         energy_->solve_steady(flow_->mass_flux());
       }
+      solve_species(0.0);
+      tally_boundary_flows(interval);
+      take_inventory(held_now_);
       update_properties();
     } else {
       for (long k = 0; k < steps; ++k) {
@@ -530,6 +610,9 @@ class PorousZone final : public Component {
           set_energy_coefficients();
           energy_->advance(flow_->mass_flux(), dt);
         }
+        solve_species(dt);
+        tally_boundary_flows(dt);
+        take_inventory(held_now_);
         update_properties();
       }
     }
@@ -539,7 +622,21 @@ class PorousZone final : public Component {
       const auto& sp = energy_->source_coefficient();
       for (long c = 0; c < mesh_->n_cells(); ++c)
         heat_into_gas_ += (src[c] + sp[c] * T_->cells()[c]) * mesh_->cell_volumes()[c] * interval;
+      // The released gas's own enthalpy at the gas's temperature, which the temperature
+      // equation takes out (it stays with the mass): the heat as the particles booked it.
+      for (std::size_t c = 0; c < enthalpy_b_.size(); ++c) {
+        const double h = enthalpy_b_[c] + enthalpy_a_[c] * (T_->cells()[c] - enthalpy_T_[c]);
+        heat_into_gas_ += h;
+        released_enthalpy_ += h;
+      }
     }
+    if (mixture_) {
+      for (auto& m : pending_mass_) std::fill(m.begin(), m.end(), 0.0);
+      std::fill(pending_momentum_.begin(), pending_momentum_.end(), Vec3{});
+    }
+    enthalpy_a_.clear();
+    enthalpy_b_.clear();
+    enthalpy_T_.clear();
     pending_heat_.clear();
     pending_conductance_.clear();
     pending_gt_.clear();
@@ -564,6 +661,30 @@ class PorousZone final : public Component {
       out.push_back({"density_" + z.name, "kg/m3", "volume-averaged fluid density in cell zone " + z.name});
     }
     out.push_back({"viscosity", "Pa s", "the fluid's dynamic viscosity (one value per zone)"});
+    out.push_back({"heat_deposited", "J", "the particles' heat as the cells received it (sum over cells)"});
+    if (mixture_) {
+      for (const auto& patch : mesh_->patches()) {
+        if (boundaries_.at(patch.name).kind == BoundaryKind::Empty) continue;
+        for (const auto& sp : species_) {
+          out.push_back({"y_" + patch.name + "_" + sp, "1", "area-averaged mass fraction of " + sp + " on patch " + patch.name});
+          out.push_back({"x_" + patch.name + "_" + sp, "1", "area-averaged mole fraction of " + sp + " on patch " + patch.name});
+          out.push_back({"mass_flow_" + patch.name + "_" + sp, "kg/s", "convected mass flow of " + sp + " out through patch " + patch.name});
+        }
+      }
+      for (const auto& sp : species_) {
+        out.push_back({"mass_released_" + sp, "kg", "mass of " + sp + " the particles released since the start"});
+        out.push_back({"mass_deposited_" + sp, "kg", "mass of " + sp + " deposited in the cells since the start (sum over cells)"});
+        out.push_back({"mass_out_" + sp, "kg", "mass of " + sp + " out minus in through all patches since the start"});
+        out.push_back({"mass_held_" + sp, "kg", "mass of " + sp + " in the zone now less at the start (transient)"});
+      }
+      out.push_back({"mass_applied", "kg", "released mass the flow solves took as a source since the start"});
+      out.push_back({"mass_out", "kg", "gas out minus in through all patches since the start"});
+      out.push_back({"mass_held", "kg", "gas in the zone now less at the start (transient)"});
+      for (const char* d : {"x", "y", "z"}) {
+        out.push_back({std::string("momentum_released_") + d, "N s", std::string("momentum the released mass carried, ") + d});
+        out.push_back({std::string("momentum_deposited_") + d, "N s", std::string("that momentum as the cells received it, ") + d});
+      }
+    }
     return out;
   }
 
@@ -584,6 +705,9 @@ class PorousZone final : public Component {
         if (z.name == q.substr(pre.size())) return zone_average(z, pre.substr(0, pre.size() - 1));
     }
     if (q == "heat_into_gas") return heat_into_gas_;
+    if (q == "heat_deposited") return heat_deposited_;
+    if (mixture_)
+      if (const auto v = species_probe(q)) return *v;
     for (const char* prefix : {"p_", "T_", "mass_flow_"}) {
       const std::string pre(prefix);
       if (q.rfind(pre, 0) == 0 && mesh_->find_patch(q.substr(pre.size()))) {
@@ -596,6 +720,30 @@ class PorousZone final : public Component {
       }
     }
     return Component::probe(q);
+  }
+
+  std::optional<double> species_probe(const std::string& q) const {
+    for (std::size_t k = 0; k < species_.size(); ++k) {
+      const std::string& sp = species_[k];
+      if (q == "mass_released_" + sp) return released_[k];
+      if (q == "mass_deposited_" + sp) return deposited_[k];
+      if (q == "mass_out_" + sp) return outflow_[k];
+      if (q == "mass_held_" + sp) return held(1 + k);
+      for (const auto& patch : mesh_->patches()) {
+        if (q == "y_" + patch.name + "_" + sp) return species_patch_probe(patch, k, 'y');
+        if (q == "x_" + patch.name + "_" + sp) return species_patch_probe(patch, k, 'x');
+        if (q == "mass_flow_" + patch.name + "_" + sp) return species_patch_probe(patch, k, 'm');
+      }
+    }
+    if (q == "mass_applied") return mass_applied_;
+    if (q == "mass_out") return mass_outflow_;
+    if (q == "mass_held") return held(0);
+    for (int d = 0; d < 3; ++d) {
+      const std::string axis(1, "xyz"[d]);
+      if (q == "momentum_released_" + axis) return momentum_released_[d];
+      if (q == "momentum_deposited_" + axis) return momentum_deposited_[d];
+    }
+    return std::nullopt;
   }
 
   // ---- output --------------------------------------------------------------------------
@@ -611,6 +759,7 @@ class PorousZone final : public Component {
     std::vector<double> p(P_->cells()), rho(flow_->density());
     out.scalars = {{"pressure", p}, {"porosity", flow_->porosity()}, {"density", rho}};
     if (energy_) out.scalars.push_back({"temperature", T_->cells()});
+    for (std::size_t k = 0; k < species_.size(); ++k) out.scalars.push_back({"Y_" + species_[k], Y_[k]->cells()});
     std::vector<std::array<double, 3>> u(m.n_cells());
     for (long c = 0; c < m.n_cells(); ++c) u[c] = U_->cells()[c].array();
     out.vectors = {{"velocity", u}};
@@ -650,6 +799,11 @@ class PorousZone final : public Component {
       T.patches = patches([&](long b, int) { return T_->boundary()[b]; }, 1);
       fluid::write_foam_field(*mesh_, dir, t, T);
     }
+    for (std::size_t k = 0; k < species_.size(); ++k) {  // OpenFOAM names a mass fraction by its species
+      fluid::FoamCellField y{species_[k], 1, "[0 0 0 0 0 0 0]", Y_[k]->cells(), {}};
+      y.patches = patches([&](long b, int) { return Y_[k]->boundary()[b]; }, 1);
+      fluid::write_foam_field(*mesh_, dir, t, y);
+    }
     fluid::FoamCellField eps{"porosity", 1, "[0 0 0 0 0 0 0]", flow_->porosity(), {}};
     eps.patches = patches(
         [&](long b, int) { return flow_->porosity()[mesh_->owner()[ni + b]]; }, 1);
@@ -664,6 +818,65 @@ class PorousZone final : public Component {
     out.write(group + "/pending_conductance", pending_conductance_);
     out.write(group + "/pending_gt", pending_gt_);
     out.write(group + "/totals", std::vector<double>{time_, heat_received_, mass_received_, heat_into_gas_});
+    out.write(group + "/heat_deposited", std::vector<double>{heat_deposited_});
+    if (mixture_) save_species(out, group + "/species");
+  }
+  void save_species(io::CheckpointWriter& out, const std::string& group) const {
+    std::vector<double> pending, momentum, totals{mass_applied_, mass_outflow_, released_enthalpy_};
+    for (std::size_t k = 0; k < species_.size(); ++k) {
+      out.write(group + "/" + species_[k], species_eq_[k] ? species_eq_[k]->save_state() : Y_[k]->cells());
+      pending.insert(pending.end(), pending_mass_[k].begin(), pending_mass_[k].end());
+      totals.insert(totals.end(), {released_[k], deposited_[k], outflow_[k]});
+    }
+    for (const Vec3& q : pending_momentum_) momentum.insert(momentum.end(), {q.x, q.y, q.z});
+    for (int d = 0; d < 3; ++d) totals.insert(totals.end(), {momentum_released_[d], momentum_deposited_[d]});
+    out.write(group + "/pending_mass", pending);
+    out.write(group + "/pending_momentum", momentum);
+    out.write(group + "/totals", totals);
+    out.write(group + "/held", held_start_.empty() ? std::vector<double>{} : [&] {
+      std::vector<double> h = held_start_;
+      h.insert(h.end(), held_now_.begin(), held_now_.end());
+      return h;
+    }());
+  }
+  void restore_species(const io::CheckpointReader& in, const std::string& group) {
+    const std::size_t S = species_.size(), nc = static_cast<std::size_t>(mesh_->n_cells());
+    const auto pending = in.read_doubles(group + "/pending_mass");
+    const auto momentum = in.read_doubles(group + "/pending_momentum");
+    const auto totals = in.read_doubles(group + "/totals");
+    if (pending.size() != S * nc || momentum.size() != 3 * nc || totals.size() != 3 + 3 * S + 6)
+      throw InputError(SourceLocation{in.path(), 0, 0}, "'" + group + "' does not fit the zone's species and cells");
+    mass_applied_ = totals[0];
+    mass_outflow_ = totals[1];
+    released_enthalpy_ = totals[2];
+    const auto held = in.read_doubles(group + "/held");
+    if (!held.empty() && held.size() != 2 * (1 + S))
+      throw InputError(SourceLocation{in.path(), 0, 0}, "'" + group + "/held' does not fit the zone's species");
+    held_start_.assign(held.begin(), held.begin() + static_cast<std::ptrdiff_t>(held.size() / 2));
+    held_now_.assign(held.begin() + static_cast<std::ptrdiff_t>(held.size() / 2), held.end());
+    for (std::size_t k = 0; k < S; ++k) {
+      const auto state = in.read_doubles(group + "/" + species_[k]);
+      try {
+        if (species_eq_[k]) {
+          species_eq_[k]->restore_state(state);
+        } else {
+          if (state.size() != nc) throw std::invalid_argument("another number of cells");
+          Y_[k]->cells() = state;
+          Y_[k]->correct_boundary();
+        }
+      } catch (const std::invalid_argument& e) {
+        throw InputError(SourceLocation{in.path(), 0, 0}, "'" + group + "/" + species_[k] + "' does not fit the zone: " + e.what());
+      }
+      std::copy(pending.begin() + static_cast<std::ptrdiff_t>(k * nc), pending.begin() + static_cast<std::ptrdiff_t>((k + 1) * nc),
+                pending_mass_[k].begin());
+      released_[k] = totals[3 + 3 * k];
+      deposited_[k] = totals[4 + 3 * k];
+      outflow_[k] = totals[5 + 3 * k];
+    }
+    for (std::size_t c = 0; c < nc; ++c) pending_momentum_[c] = Vec3{momentum[3 * c], momentum[3 * c + 1], momentum[3 * c + 2]};
+    const std::size_t m0 = 3 + 3 * S;
+    momentum_released_ = Vec3{totals[m0], totals[m0 + 2], totals[m0 + 4]};
+    momentum_deposited_ = Vec3{totals[m0 + 1], totals[m0 + 3], totals[m0 + 5]};
   }
   void restore(const io::CheckpointReader& in, const std::string& group) override {
     flow_->restore_state(in.read_doubles(group + "/flow"));
@@ -688,6 +901,8 @@ class PorousZone final : public Component {
     heat_received_ = tot[1];
     mass_received_ = tot[2];
     heat_into_gas_ = tot[3];
+    heat_deposited_ = in.read_doubles(group + "/heat_deposited").at(0);
+    if (mixture_) restore_species(in, group + "/species");
     update_properties();
     update_coupling_fields();
   }
@@ -698,11 +913,12 @@ class PorousZone final : public Component {
     os << mesh_->n_cells() << " cells, pressure drop " << pressure_drop() << " Pa, heat from the "
        << "particles " << heat_received_ << " J as they computed it, " << heat_into_gas_
        << " J as the gas took it (the linearised exchange at the gas's new temperature)";
-    if (mass_received_ != 0.0) os << ", mass received (not transported) " << mass_received_ << " kg";
+    if (mass_received_ != 0.0 && !mixture_) os << ", mass received (not transported) " << mass_received_ << " kg";
     std::ostringstream stages;
     stages.precision(3);
     stages << "time in the coupling stages:";
     for (int k = 0; k < kStages; ++k) stages << (k ? ", " : " ") << kStageNames[k] << " " << seconds_[k] << " s";
+    if (mixture_) return {os.str(), species_balance_line(), stages.str()};
     return {os.str(), stages.str()};
   }
 
@@ -785,6 +1001,14 @@ class PorousZone final : public Component {
   void update_properties() {
     if (!variable_density_) return;
     auto& rho = flow_->density();
+    if (mixture_) {
+      // The ideal gas at each cell's temperature, pressure and composition.
+      update_composition();
+      for (long c = 0; c < mesh_->n_cells(); ++c)
+        rho[c] = (p_op_ + P_->cells()[c]) * mixture_->molar_mass(cell_x(static_cast<std::size_t>(c))) /
+                 (thermo::kGasConstant * T_->cells()[c]);
+      return;
+    }
     for (long c = 0; c < mesh_->n_cells(); ++c) rho[c] = model_->properties(T_->cells()[c], p_op_ + P_->cells()[c]).density;
   }
 
@@ -795,7 +1019,7 @@ class PorousZone final : public Component {
     const auto& eps = flow_->porosity();
     const auto& rho = flow_->density();
     for (long c = 0; c < mesh_->n_cells(); ++c) {
-      const auto props = model_->properties(T_->cells()[c], p_op_ + P_->cells()[c]);
+      const auto props = cell_properties(c);
       cap[c] = eps[c] * rho[c] * props.cp;
       flux[c] = props.cp;
       gamma[c] = eps[c] * props.conductivity;
@@ -859,6 +1083,329 @@ class PorousZone final : public Component {
     }
   }
 
+
+  // ---- species -------------------------------------------------------------------------
+  // With fluid: {name, composition} the zone carries the mixture's species: mass fractions
+  // Y_k transported by fluid/scalar_transport.hpp,
+  //   d(eps rho Y_k)/dt + div(eps rho u Y_k) = div(eps rho D_k grad Y_k) + S_k,
+  // S_k the mass of species k the particles released, per volume and time, which also
+  // enters continuity (S_m = sum_k S_k, FlowSolver::mass_source) with the momentum it
+  // brings (the particles' velocity) and the temperature equation with its enthalpy at
+  // the particles' surface temperature (released_enthalpy_sources). The carrier (the
+  // species of the largest initial mass fraction) is 1 - sum of the others, so that the
+  // fractions sum to 1 whatever the diffusivities. Inlets fix the composition, outlets and
+  // walls have zero gradient.
+
+  void setup_species_fields() {
+    if (!mixture_) return;
+    species_ = mixture_->species_names();
+    const std::size_t S = species_.size();
+    const auto& y0 = mixture_->mass_fractions();
+    carrier_ = static_cast<std::size_t>(std::max_element(y0.begin(), y0.end()) - y0.begin());
+    for (std::size_t k = 0; k < S; ++k) Y_.push_back(std::make_unique<ScalarField>(*mesh_, "Y_" + species_[k], "1", y0[k]));
+    for (const auto& [name, b] : boundaries_) {
+      std::vector<double> y(S), x = mixture_->mole_fractions();
+      if (!b.composition.empty())
+        for (std::size_t k = 0; k < S; ++k) x[k] = b.composition.count(species_[k]) ? b.composition.at(species_[k]) : 0.0;
+      mixture_->mole_to_mass(x, y);
+      for (std::size_t k = 0; k < S; ++k) {
+        if (b.kind == BoundaryKind::Inlet) Y_[k]->set_bc(name, std::make_unique<fluid::FixedValue<double>>(y[k]));
+        if (b.kind == BoundaryKind::Symmetry) Y_[k]->set_bc(name, std::make_unique<fluid::Symmetry<double>>());
+        if (b.kind == BoundaryKind::Empty) Y_[k]->set_bc(name, std::make_unique<fluid::Empty<double>>());
+      }
+    }
+    for (auto& y : Y_) y->correct_boundary();
+    const std::size_t nc = static_cast<std::size_t>(mesh_->n_cells());
+    pending_mass_.assign(S, std::vector<double>(nc, 0.0));
+    pending_momentum_.assign(nc, Vec3{});
+    released_.assign(S, 0.0);
+    deposited_.assign(S, 0.0);
+    outflow_.assign(S, 0.0);
+    x_cells_.assign(nc * S, 0.0);
+  }
+
+  void setup_species_equations() {
+    if (!mixture_) return;
+    for (std::size_t k = 0; k < species_.size(); ++k) {
+      if (k == carrier_) {
+        species_eq_.push_back(nullptr);
+        continue;
+      }
+      // A TVD scheme keeps the fractions within [0, 1] (no new extrema).
+      species_eq_.push_back(std::make_unique<fluid::ScalarTransport>(flow_->geometry(), *Y_[k], "van_leer"));
+      species_eq_.back()->mass_source().assign(static_cast<std::size_t>(mesh_->n_cells()), 0.0);
+    }
+    if (energy_) energy_->mass_source().assign(static_cast<std::size_t>(mesh_->n_cells()), 0.0);
+  }
+
+  // The cell's mole fractions from its mass fractions (clipped to [0, 1]), into x_cells_.
+  void update_composition() {
+    const std::size_t S = species_.size();
+    std::vector<double> y(S);
+    for (std::size_t c = 0; c < static_cast<std::size_t>(mesh_->n_cells()); ++c) {
+      for (std::size_t k = 0; k < S; ++k) y[k] = std::clamp(Y_[k]->cells()[c], 0.0, 1.0);
+      mixture_->mass_to_mole(y, std::span<double>(x_cells_).subspan(c * S, S));
+    }
+  }
+  std::span<const double> cell_x(std::size_t c) const {
+    return std::span<const double>(x_cells_).subspan(c * species_.size(), species_.size());
+  }
+
+  // Heat capacity and conductivity of cell c: at its temperature, pressure and (with
+  // species) composition.
+  thermo::FluidProperties cell_properties(long c) const {
+    const double T = T_->cells()[c];
+    auto props = model_->properties(T, p_op_ + P_->cells()[c]);
+    if (mixture_) {
+      const auto x = cell_x(static_cast<std::size_t>(c));
+      props.molar_mass = mixture_->molar_mass(x);
+      props.cp = mixture_->cp_molar(T, x) / props.molar_mass;
+      props.conductivity = mixture_->conductivity(T, x);
+    }
+    return props;
+  }
+
+  // The particles' sources go with the weights of the porosity when the particles are the
+  // ones coupled (same number, in the same order), else each to the cell holding it.
+  const coupling::ParticleCellWeights& source_weights(const SourcesData& s) {
+    if (coupled_ && s.positions.size() == positions_.size()) return exchange_->weights();
+    fallback_weights_.clear();
+    for (std::size_t i = 0; i < s.positions.size(); ++i) {
+      const auto& x = s.positions[i];
+      const long c = exchange_->locator().find(Vec3{x[0], x[1], x[2]});
+      if (c < 0) {
+        std::ostringstream where;
+        where << "(" << x[0] << ", " << x[1] << ", " << x[2] << ") m";
+        throw SimulationError(name(), "particle source", where.str(), time_,
+                              "a particle's heat or mass arrives outside every cell");
+      }
+      fallback_weights_.cells.push_back(c);
+      fallback_weights_.weights.push_back(1.0);
+      fallback_weights_.offsets.push_back(static_cast<long>(fallback_weights_.cells.size()));
+    }
+    return fallback_weights_;
+  }
+
+  static double sum(const std::vector<double>& v) {
+    double t = 0.0;
+    for (double a : v) t += a;
+    return t;
+  }
+
+  // Each species' mass into the cells, and the momentum it carries: the particles' own
+  // (SourcesData::momentum) or, where they give none, the released mass at the velocity
+  // of the particle (known for the particles coupled).
+  void deposit_mass(const SourcesData& s, const coupling::ParticleCellWeights& w) {
+    const std::size_t n = s.positions.size();
+    std::vector<double> released(n, 0.0);
+    for (const auto& [sp, m] : s.mass) {
+      const auto it = std::find(species_.begin(), species_.end(), sp);
+      if (it == species_.end()) {
+        double total = 0.0;
+        for (double v : m) total += v;
+        if (total == 0.0) continue;
+        throw SimulationError(name(), "mass source", "species " + sp, time_,
+                              "the particles release '" + sp + "', which the zone does not carry: add it to the fluid's "
+                              "composition (" + sp + ": 0), or give it to another fluid; the zone carries " +
+                                  join(species_, ", "));
+      }
+      const std::size_t k = static_cast<std::size_t>(it - species_.begin());
+      auto& cells = pending_mass_[k];
+      const double before = sum(cells);
+      coupling::deposit(w, m, cells);
+      deposited_[k] += sum(cells) - before;
+      released_[k] += s.total_mass(sp);
+      for (std::size_t i = 0; i < n && i < m.size(); ++i) released[i] += m[i];
+    }
+    std::vector<Vec3> momentum(n);
+    if (!s.momentum.empty()) {
+      for (std::size_t i = 0; i < n; ++i) momentum[i] = Vec3{s.momentum[i][0], s.momentum[i][1], s.momentum[i][2]};
+    } else if (&w == &exchange_->weights()) {
+      for (std::size_t i = 0; i < n; ++i) momentum[i] = released[i] * velocities_[i];
+    }
+    for (const Vec3& q : momentum) momentum_released_ += q;
+    Vec3 before{};
+    for (const Vec3& q : pending_momentum_) before += q;
+    coupling::deposit(w, momentum, pending_momentum_);
+    Vec3 after{};
+    for (const Vec3& q : pending_momentum_) after += q;
+    momentum_deposited_ += after - before;
+  }
+
+  // The pending mass and momentum as rates over the coming interval, into continuity, the
+  // momentum equation and the species equations.
+  void set_mass_sources(double interval) {
+    if (!mixture_) return;
+    auto& sm = flow_->mass_source();
+    auto& smu = flow_->momentum_source();
+    const std::size_t nc = static_cast<std::size_t>(mesh_->n_cells());
+    for (std::size_t c = 0; c < nc; ++c) {
+      const double V = mesh_->cell_volumes()[c];
+      double total = 0.0;
+      for (const auto& m : pending_mass_) total += m[c];
+      mass_applied_ += total;
+      sm[c] = total / (V * interval);
+      smu[c] = (1.0 / (V * interval)) * pending_momentum_[c];
+    }
+    for (std::size_t k = 0; k < species_.size(); ++k) {
+      if (!species_eq_[k]) continue;
+      auto& src = species_eq_[k]->source();
+      for (std::size_t c = 0; c < nc; ++c) src[c] = pending_mass_[k][c] / (mesh_->cell_volumes()[c] * interval);
+      species_eq_[k]->mass_source() = sm;
+    }
+    if (energy_) energy_->mass_source() = sm;
+  }
+
+  // The released gas brings its enthalpy at the particles' surface temperature: that is
+  // in the particles' heat (what they booked), and the temperature equation (the energy
+  // equation less h_k times each species equation) keeps of it Q - sum_k m_k h_k(T), the
+  // released mass heated or cooled to the gas's temperature T; h_k(T) linearised about
+  // the cell's temperature now, implicit where the net release is positive.
+  void released_enthalpy_sources(double interval) {
+    if (!mixture_) return;
+    auto& src = energy_->source();
+    auto& sp = energy_->source_coefficient();
+    const std::size_t nc = static_cast<std::size_t>(mesh_->n_cells());
+    enthalpy_a_.assign(nc, 0.0);
+    enthalpy_b_.assign(nc, 0.0);
+    enthalpy_T_.assign(T_->cells().begin(), T_->cells().end());
+    for (std::size_t c = 0; c < nc; ++c) {
+      double a = 0.0, b = 0.0;
+      const double T = enthalpy_T_[c];
+      for (std::size_t k = 0; k < species_.size(); ++k) {
+        const double m = pending_mass_[k][c];
+        if (m == 0.0) continue;
+        a += m * mixture_->species(k).cp_mass(T);
+        b += m * mixture_->species(k).h_mass(T);
+      }
+      if (a <= 0.0) a = 0.0;  // (net uptake: explicit)
+      enthalpy_a_[c] = a;
+      enthalpy_b_[c] = b;
+      const double VI = mesh_->cell_volumes()[c] * interval;
+      src[c] += (a * T - b) / VI;
+      sp[c] -= a / VI;
+    }
+  }
+
+  // One solve of the species (dt = 0: steady), then the carrier's 1 - sum of the others.
+  void solve_species(double dt) {
+    if (!mixture_) return;
+    StageTimer timer(seconds_[kSpecies]);
+    const auto& eps = flow_->porosity();
+    const auto& rho = flow_->density();
+    const std::size_t nc = static_cast<std::size_t>(mesh_->n_cells());
+    for (std::size_t k = 0; k < species_.size(); ++k) {
+      auto* eq = species_eq_[k].get();
+      if (!eq) continue;
+      auto& cap = eq->capacity();
+      auto& gamma = eq->diffusivity();
+      for (std::size_t c = 0; c < nc; ++c) {
+        const double D = diffusivity_ ? *diffusivity_
+                                      : mixture_->mixture_diffusivity(k, T_->cells()[c], p_op_ + P_->cells()[c], cell_x(c));
+        cap[c] = eps[c] * rho[c];
+        gamma[c] = eps[c] * rho[c] * D;
+      }
+      if (dt > 0.0)
+        eq->advance(flow_->mass_flux(), dt);
+      else
+        eq->solve_steady(flow_->mass_flux());
+    }
+    auto& carrier = Y_[carrier_]->cells();
+    for (std::size_t c = 0; c < nc; ++c) {
+      double others = 0.0;
+      for (std::size_t k = 0; k < species_.size(); ++k)
+        if (k != carrier_) others += Y_[k]->cells()[c];
+      carrier[c] = 1.0 - others;
+    }
+    Y_[carrier_]->correct_boundary();
+  }
+
+  // What leaves through the patches over dt (out minus in): the total from the mass
+  // fluxes, each species convected (m_f Y_b) and diffused; the carrier the rest.
+  void tally_boundary_flows(double dt) {
+    if (!mixture_) return;
+    const auto& mflux = flow_->mass_flux();
+    const long ni = mesh_->n_internal_faces();
+    double total = 0.0;
+    for (long f = ni; f < mesh_->n_faces(); ++f) total += mflux[f];
+    mass_outflow_ += total * dt;
+    double others = 0.0;
+    std::vector<double> diffusion;
+    for (std::size_t k = 0; k < species_.size(); ++k) {
+      if (k == carrier_) continue;
+      species_eq_[k]->diffusion_flux(diffusion);
+      double out = 0.0;
+      for (long f = ni; f < mesh_->n_faces(); ++f) out += mflux[f] * Y_[k]->boundary_value(f) - diffusion[f];
+      outflow_[k] += out * dt;
+      others += out;
+    }
+    outflow_[carrier_] += (total - others) * dt;
+  }
+
+  // The gas in the zone, sum eps rho V, and of each species, sum eps rho Y_k V: with the
+  // density and porosity the last step's continuity had (taken before the density follows
+  // the new temperature and composition), so that the change from the first step's is what
+  // the steps' time derivatives added up to. [0]: the total, [1 + k]: species k.
+  void take_inventory(std::vector<double>& out) const {
+    out.assign(1 + species_.size(), 0.0);
+    for (long c = 0; c < mesh_->n_cells(); ++c) {
+      const double m = flow_->porosity()[c] * flow_->density()[c] * mesh_->cell_volumes()[c];
+      out[0] += m;
+      for (std::size_t k = 0; k < species_.size(); ++k) out[1 + k] += m * Y_[k]->cells()[c];
+    }
+  }
+  double held(std::size_t i) const { return held_now_.empty() ? 0.0 : held_now_[i] - held_start_[i]; }
+
+  // Area averages of a species on a patch (mass or mole fraction), and what crosses it
+  // (kg/s out, convected and diffused).
+  double species_patch_probe(const fluid::Patch& patch, std::size_t k, char what) const {
+    double sum_v = 0.0, area = 0.0;
+    std::vector<double> y(species_.size()), x(species_.size());
+    for (long f = patch.start; f < patch.start + patch.size; ++f) {
+      const double a = mesh_->face_magnitudes()[f];
+      double v = Y_[k]->boundary_value(f);
+      if (what == 'x') {
+        for (std::size_t j = 0; j < species_.size(); ++j) y[j] = std::clamp(Y_[j]->boundary_value(f), 0.0, 1.0);
+        mixture_->mass_to_mole(y, x);
+        v = x[k];
+      }
+      if (what == 'm') {
+        sum_v += flow_->mass_flux()[f] * v;
+        continue;
+      }
+      sum_v += a * v;
+      area += a;
+    }
+    if (what == 'm') return sum_v;
+    return area > 0.0 ? sum_v / area : 0.0;
+  }
+
+  // The run log's mass balance: what the particles released and the cells received, and
+  // where the mass the solves took went (steady: out through the patches; transient: out,
+  // or held in the zone).
+  std::string species_balance_line() const {
+    std::ostringstream os;
+    os.precision(6);
+    double released = 0.0, deposited = 0.0;
+    for (std::size_t k = 0; k < species_.size(); ++k) released += released_[k], deposited += deposited_[k];
+    os << "mass balance: released by the particles " << released << " kg, into the cells " << deposited << " kg ("
+       << mass_received_deposited_pending() << " kg of it pending for the next interval); taken by the solves "
+       << mass_applied_ << " kg, out minus in through the patches " << mass_outflow_ << " kg";
+    const double rest = mass_applied_ - mass_outflow_ - (steady_ ? 0.0 : held(0));
+    if (!steady_) os << ", held in the zone " << held(0) << " kg more than at the start";
+    os << ": unaccounted " << rest << " kg";
+    for (std::size_t k = 0; k < species_.size(); ++k)
+      if (released_[k] != 0.0) os << "; " << species_[k] << " released " << released_[k] << " kg, out " << outflow_[k] << " kg";
+    os << "; the released gas's enthalpy at the gas's temperature " << released_enthalpy_
+       << " J (in the heat above: the rest heated the gas)";
+    return os.str();
+  }
+  double mass_received_deposited_pending() const {
+    double p = 0.0;
+    for (const auto& m : pending_mass_) p += sum(m);
+    return p;
+  }
+
   std::unique_ptr<fluid::Mesh> mesh_;
   std::unique_ptr<VectorField> U_;
   std::unique_ptr<ScalarField> P_, T_;
@@ -884,6 +1431,25 @@ class PorousZone final : public Component {
   std::vector<double> pending_heat_, pending_conductance_, pending_gt_;
   double heat_received_ = 0.0, heat_into_gas_ = 0.0, mass_received_ = 0.0;
   double seconds_[kStages] = {};  // wall time per coupling stage (the run log; not state)
+  double heat_deposited_ = 0.0;   // the particles' heat as the cells received it
+  // Species (fluid: {name, composition}); none without.
+  const thermo::GasMixture* mixture_ = nullptr;  // model_ when it is a mixture with species
+  std::vector<std::string> species_;
+  std::size_t carrier_ = 0;
+  std::optional<double> diffusivity_;
+  std::vector<std::unique_ptr<ScalarField>> Y_;
+  std::vector<std::unique_ptr<fluid::ScalarTransport>> species_eq_;  // null for the carrier
+  std::vector<double> x_cells_;                      // mole fractions, cell by cell
+  std::vector<std::vector<double>> pending_mass_;    // kg per species per cell, to apply
+  std::vector<Vec3> pending_momentum_;               // N s per cell, to apply
+  std::vector<double> enthalpy_a_, enthalpy_b_, enthalpy_T_;  // released_enthalpy_sources
+  coupling::ParticleCellWeights fallback_weights_;
+  // Totals since the start (kg): released (the particles' sums), deposited (the cells'
+  // sums), out minus in through the patches, per species; applied: what the solves took.
+  std::vector<double> released_, deposited_, outflow_;
+  double mass_applied_ = 0.0, mass_outflow_ = 0.0, released_enthalpy_ = 0.0;
+  std::vector<double> held_start_, held_now_;  // take_inventory() at the first step and the last
+  Vec3 momentum_released_{}, momentum_deposited_{};
 };
 
 }  // namespace
@@ -901,7 +1467,8 @@ void register_cfd_porous_zone() {
   s->quantity("temperature", "K", "initial temperature").defaults("300 K").positive();
   s->vector("velocity", "m/s", "initial velocity").defaults("[0, 0, 0]").size(3);
   s->vector("gravity", "m/s2", "gravity").defaults("[0, 0, -9.81]").size(3);
-  s->map("boundaries", "every patch of the mesh: {type: inlet, velocity, temperature} | {type: outlet, pressure} | "
+  s->map("boundaries", "every patch of the mesh: {type: inlet, velocity, temperature, composition (with species: mole "
+                       "fractions)} | {type: outlet, pressure} | "
                        "{type: wall, temperature} | {type: symmetry} | {type: empty}")
       .required();
   s->boolean("energy", "solve the energy equation (temperature)").defaults("true");
@@ -927,23 +1494,32 @@ void register_cfd_porous_zone() {
   std::vector<PortSpec> ports{
       {"surroundings", PortKind::Surroundings, Direction::Out, false,
        {{"temperature", "K", false}, {"pressure", "Pa", false}, {"velocity", "m/s", false}},
-       "the fluid state of the cell around each position"},
+       "the fluid state of the cell around each position (with species: the cell's mole fractions)"},
       {"particles", PortKind::Particles, Direction::In, false, {{"position", "m", false}},
        "the particles of a bed: porosity per cell, drag and pressure forces written back"},
       {"sources", PortKind::Sources, Direction::In, false, {{"heat", "J", true}, {"mass", "kg", true}},
-       "heat the particles give to the gas, deposited in the cells (mass: tallied)"}};
+       "heat, each species' mass and the momentum it carries, deposited in the cells with the weights of the "
+       "porosity (mass: into the species and continuity when the fluid has a composition, else tallied)"}};
   component_registry().add(
       "cfd/porous_zone",
-      "A finite-volume fluid zone on a generated or OpenFOAM mesh: the volume-averaged mass, momentum and energy "
-      "equations of the gas between the particles (SIMPLE or PISO), with the porosity, drag and heat of a coupled "
-      "particles/bed, or Darcy-Forchheimer cell zones.",
+      "A finite-volume fluid zone on a generated or OpenFOAM mesh: the volume-averaged mass, momentum, energy and "
+      "species equations of the gas between the particles (SIMPLE or PISO), with the porosity, drag, heat and released "
+      "mass of a coupled particles/bed, or Darcy-Forchheimer cell zones.",
       s, [](const Parameters& p, const BuildContext& ctx) { return std::make_unique<PorousZone>(p, ctx); },
       ComponentInfo{ports,
                     {{"pressure_drop", "Pa", "mean inlet pressure minus mean outlet pressure"},
                      {"iterations", "1", "SIMPLE iterations (or PISO step residual count) of the last solve"},
                      {"min_porosity", "1", "smallest cell porosity"},
                      {"heat_received", "J", "heat the particles gave since the start, as they computed it"},
-                     {"heat_into_gas", "J", "heat the gas took from the particles since the start, at its own temperature"}}});
+                     {"heat_into_gas", "J", "heat the gas took from the particles since the start, at its own temperature"},
+                     {"heat_deposited", "J", "the particles' heat as the cells received it (sum over cells)"},
+                     // With species (extra_probes() names them: y_outlet_H2O, mass_released_H2O, ...).
+                     {"y_<patch>_<species>", "1", "area-averaged mass fraction of a species on a patch"},
+                     {"x_<patch>_<species>", "1", "area-averaged mole fraction of a species on a patch"},
+                     {"mass_flow_<patch>_<species>", "kg/s", "convected mass flow of a species out through a patch"},
+                     {"mass_released_<species>", "kg", "mass of a species the particles released since the start"},
+                     {"mass_deposited_<species>", "kg", "that mass as the cells received it"},
+                     {"mass_out_<species>", "kg", "mass of a species out minus in through all patches since the start"}}});
 }
 
 }  // namespace xdem::plugins

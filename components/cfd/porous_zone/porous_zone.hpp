@@ -1,28 +1,35 @@
 // cfd/porous_zone: a finite-volume fluid zone on a face-based mesh (generated or an
 // OpenFOAM case), the fluid half of XDEM: the volume-averaged equations of the gas in the
 // void space between the particles (seed eq. generic with Table t:values),
-//   d(eps rho)/dt + div(eps rho u) = 0,
-//   d(eps rho u)/dt + div(eps rho u u) = -eps grad p + div(eps mu grad u) + F_p + eps rho g,
+//   d(eps rho)/dt + div(eps rho u) = S_m,
+//   d(eps rho u)/dt + div(eps rho u u) = -eps grad p + div(eps mu grad u) + F_p + eps rho g + S_m u_p,
 //   d(eps rho cp T)/dt + div(eps rho cp u T) = div(eps k grad T) + Q_p,
+//   d(eps rho Y_k)/dt + div(eps rho u Y_k) = div(eps rho D_k grad Y_k) + S_k   (with species),
 // solved by fluid/pressure_velocity.hpp (SIMPLE when steady, PISO when transient) and
-// fluid/scalar_transport.hpp, with the porosity eps, the momentum exchange F_p and the
-// heat Q_p of the particles of a particles/bed connected to it (coupling/
-// particle_fluid_exchange.hpp: void fraction, drag, deposition with the same weights), or
-// the Darcy-Forchheimer resistance of named cell zones (porousSimpleFoam's porous block).
+// fluid/scalar_transport.hpp, with the porosity eps, the momentum exchange F_p, the heat
+// Q_p and the released mass S_k of the particles of a particles/bed connected to it
+// (coupling/particle_fluid_exchange.hpp: void fraction, drag, deposition with the same
+// weights), or the Darcy-Forchheimer resistance of named cell zones (porousSimpleFoam's
+// porous block). With `fluid: {name, composition}` the zone carries the mixture's species:
+// the released mass enters continuity (S_m = sum S_k) with the particles' velocity and its
+// enthalpy at their surface temperature; the density is the ideal gas's at each cell's T,
+// p and composition; D_k mixture-averaged from the thermo module or `diffusivity`.
 // It answers the bed's `surroundings` with the state of the cell around each particle and
 // writes the drag into the bed's force slot; it writes fluid_*.vtu beside particles_*.vtp,
 // and with `outputs: [{type: openfoam, every: ...}]` the case OUTDIR/openfoam/ (mesh, U, p,
-// T, porosity) that OpenFOAM's checkMesh, foamToVTK and paraFoam read.
+// T, porosity, the species' mass fractions) that OpenFOAM's checkMesh, foamToVTK and paraFoam read.
 //
 //   zone:
 //     type: cfd/porous_zone
 //     mesh: {box: {min: [0, 0, 0], max: [5 cm, 5 cm, 30 cm], cells: [10, 10, 60]}}   # or {openfoam: case/}
 //     fluid: {density: 1.2 kg/m3, viscosity: 1.8e-5 Pa s, heat_capacity: 1005 J/kg/K,
 //             conductivity: 0.026 W/m/K}     # or fluid: {name: air} (ideal gas, properties at T)
+//                                           # or {name: humid_air, composition: {N2: 0.78, O2: 0.21, H2O: 0.01}}
 //     pressure: 1 atm                       # operating pressure; p of the solver is relative to it
 //     temperature: 300 K                    # initial
 //     boundaries:
-//       zmin: {type: inlet, velocity: [0, 0, 0.2 m/s], temperature: 300 K}   # temperature_start: 0.5 s
+//       zmin: {type: inlet, velocity: [0, 0, 0.2 m/s], temperature: 300 K}   # temperature_start: 0.5 s,
+//                                                   # composition: {N2: 0.79, O2: 0.21} (mole fractions)
 //       zmax: {type: outlet, pressure: 0 Pa}
 //       xmin: {type: wall}                   # no slip; adiabatic, or temperature: 400 K
 //       ...                                  # symmetry | empty; every patch of the mesh once
