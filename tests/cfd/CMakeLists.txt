@@ -10,3 +10,5 @@ xdem_add_test(test_zone_species SOURCES test_zone_species.cpp LIBS xdem_io VTK::
 vtk_module_autoinit(TARGETS test_zone_species MODULES VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
 add_dependencies(test_zone_species xdem)
 target_compile_definitions(test_zone_species PRIVATE XDEM_BINARY="$<TARGET_FILE:xdem>")
+# cfd/porous_zone in process: the surroundings' species and each cell's mole fractions.
+xdem_add_test(test_zone_surroundings SOURCES test_zone_surroundings.cpp LIBS xdem_cfd_porous_zone xdem_flowsheet xdem_io)
