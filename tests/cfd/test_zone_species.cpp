@@ -115,7 +115,8 @@ outputs:
   - {type: probe, every: 0.05 s, quantities: [gas.mass_released_H2O, gas.mass_deposited_H2O, gas.mass_out_H2O,
                                gas.mass_applied, gas.mass_out, gas.mass_held, gas.mass_held_H2O, gas.y_outlet_H2O, gas.y_inlet_H2O, gas.x_outlet_H2O,
                                gas.mass_flow_outlet_H2O, gas.mass_flow_inlet_H2O, gas.heat_received, gas.heat_deposited,
-                               gas.momentum_released_z, gas.momentum_deposited_z]}
+                               gas.momentum_released_z, gas.momentum_deposited_z, gas.heat_into_gas,
+                               gas.enthalpy_flow_outlet, gas.enthalpy_flow_inlet, gas.released_enthalpy]}
   - {type: checkpoint, every: 0.1 s}
 )";
 
@@ -195,6 +196,24 @@ TEST_CASE("cfd/porous_zone species: the vapour of drying particles arrives in th
       CHECK(std::abs(t["gas.mass_out"][i]) < 1e-6 * applied);  // measured 1.6e-14 kg
     else
       CHECK(t["gas.mass_out"][i] == Approx(t["gas.mass_applied"][i]).epsilon(1e-6));
+  }
+  // Energy: over each interval the enthalpy the gas carries out, less what it brings in
+  // (absolute, formation included), is the heat the particles booked (the vapour's
+  // enthalpy at their surface temperature and the convective heat) as the gas took it:
+  // measured within 9e-5 of it (1.5 mJ of 17 J). Nearly all of it is the vapour's own
+  // enthalpy (-13 MJ/kg of formation); of the rest, the heat that warms or cools the gas
+  // (20 to 60 mJ per interval here), the mismatch is a few per cent: the zone solves the
+  // temperature form, cp m . grad T, whose discrete sum is the enthalpy's only up to the
+  // cell-to-face variation of cp and composition. (A misplaced sink cp T S_m in the
+  // temperature equation, for one, shows as 1 J per interval.)
+  for (std::size_t i = 2; i < t["time"].size(); ++i) {
+    const double dt = t["time"][i] - t["time"][i - 1];
+    const double took = t["gas.heat_into_gas"][i] - t["gas.heat_into_gas"][i - 1];
+    const double carried = (t["gas.enthalpy_flow_outlet"][i] + t["gas.enthalpy_flow_inlet"][i]) * dt;
+    const double vapour = t["gas.released_enthalpy"][i] - t["gas.released_enthalpy"][i - 1];
+    INFO("t = " << t["time"][i] << " s: heat into the gas " << took << " J (the vapour's own enthalpy " << vapour
+                << " J), enthalpy out - in " << carried << " J");
+    CHECK(std::abs(carried - took) < 2e-4 * std::abs(took));
   }
   // The outlet gas is wetter than the inlet's; the mass flows say by how much.
   CHECK(t["gas.y_outlet_H2O"].back() > t["gas.y_inlet_H2O"].back());

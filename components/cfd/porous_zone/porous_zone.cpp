@@ -670,6 +670,8 @@ class PorousZone final : public Component {
           out.push_back({"x_" + patch.name + "_" + sp, "1", "area-averaged mole fraction of " + sp + " on patch " + patch.name});
           out.push_back({"mass_flow_" + patch.name + "_" + sp, "kg/s", "convected mass flow of " + sp + " out through patch " + patch.name});
         }
+        out.push_back({"enthalpy_flow_" + patch.name, "W",
+                       "convected enthalpy (with formation, thermo module) out through patch " + patch.name});
       }
       for (const auto& sp : species_) {
         out.push_back({"mass_released_" + sp, "kg", "mass of " + sp + " the particles released since the start"});
@@ -678,6 +680,8 @@ class PorousZone final : public Component {
         out.push_back({"mass_held_" + sp, "kg", "mass of " + sp + " in the zone now less at the start (transient)"});
       }
       out.push_back({"mass_applied", "kg", "released mass the flow solves took as a source since the start"});
+      out.push_back({"released_enthalpy", "J",
+                     "the released gas's own enthalpy at the gas's temperature (part of heat_into_gas) since the start"});
       out.push_back({"mass_out", "kg", "gas out minus in through all patches since the start"});
       out.push_back({"mass_held", "kg", "gas in the zone now less at the start (transient)"});
       for (const char* d : {"x", "y", "z"}) {
@@ -735,7 +739,10 @@ class PorousZone final : public Component {
         if (q == "mass_flow_" + patch.name + "_" + sp) return species_patch_probe(patch, k, 'm');
       }
     }
+    for (const auto& patch : mesh_->patches())
+      if (q == "enthalpy_flow_" + patch.name) return enthalpy_flow(patch);
     if (q == "mass_applied") return mass_applied_;
+    if (q == "released_enthalpy") return released_enthalpy_;
     if (q == "mass_out") return mass_outflow_;
     if (q == "mass_held") return held(0);
     for (int d = 0; d < 3; ++d) {
@@ -1135,7 +1142,6 @@ class PorousZone final : public Component {
       species_eq_.push_back(std::make_unique<fluid::ScalarTransport>(flow_->geometry(), *Y_[k], "van_leer"));
       species_eq_.back()->mass_source().assign(static_cast<std::size_t>(mesh_->n_cells()), 0.0);
     }
-    if (energy_) energy_->mass_source().assign(static_cast<std::size_t>(mesh_->n_cells()), 0.0);
   }
 
   // The cell's mole fractions from its mass fractions (clipped to [0, 1]), into x_cells_.
@@ -1253,7 +1259,8 @@ class PorousZone final : public Component {
       for (std::size_t c = 0; c < nc; ++c) src[c] = pending_mass_[k][c] / (mesh_->cell_volumes()[c] * interval);
       species_eq_[k]->mass_source() = sm;
     }
-    if (energy_) energy_->mass_source() = sm;
+    // (The temperature equation is the non-conservative one, eps rho cp DT/Dt = ...: its
+    // continuity error is the whole d(eps rho cp)/dt + div(cp m), sources included.)
   }
 
   // The released gas brings its enthalpy at the particles' surface temperature: that is
@@ -1383,6 +1390,20 @@ class PorousZone final : public Component {
   // The run log's mass balance: what the particles released and the cells received, and
   // where the mass the solves took went (steady: out through the patches; transient: out,
   // or held in the zone).
+  // sum_f m_f h(T_b, Y_b): the absolute enthalpy (formation included) the gas carries out.
+  double enthalpy_flow(const fluid::Patch& patch) const {
+    const std::size_t S = species_.size();
+    std::vector<double> y(S), x(S);
+    double H = 0.0;
+    for (long f = patch.start; f < patch.start + patch.size; ++f) {
+      for (std::size_t k = 0; k < S; ++k) y[k] = std::clamp(Y_[k]->boundary_value(f), 0.0, 1.0);
+      mixture_->mass_to_mole(y, x);
+      const double T = T_->boundary_value(f);
+      H += flow_->mass_flux()[f] * mixture_->h_molar(T, x) / mixture_->molar_mass(x);
+    }
+    return H;
+  }
+
   std::string species_balance_line() const {
     std::ostringstream os;
     os.precision(6);
@@ -1519,7 +1540,8 @@ void register_cfd_porous_zone() {
                      {"mass_flow_<patch>_<species>", "kg/s", "convected mass flow of a species out through a patch"},
                      {"mass_released_<species>", "kg", "mass of a species the particles released since the start"},
                      {"mass_deposited_<species>", "kg", "that mass as the cells received it"},
-                     {"mass_out_<species>", "kg", "mass of a species out minus in through all patches since the start"}}});
+                     {"mass_out_<species>", "kg", "mass of a species out minus in through all patches since the start"},
+                     {"enthalpy_flow_<patch>", "W", "absolute enthalpy (formation included) the gas carries out through a patch"}}});
 }
 
 }  // namespace xdem::plugins
