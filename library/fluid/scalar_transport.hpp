@@ -34,7 +34,9 @@ class ScalarTransport {
   // mass_source): the continuity error taken out below is then d(capacity)/dt + div(s m)
   // - s S_m, so that the equation solved stays the conservative one with the sources
   // given here (a released species' own mass in source(), not its share of S_m again).
-  // Empty (the default): none.
+  // Empty (the default): the continuity error is d(capacity)/dt + div(s m) whole, and the
+  // equation solved is the non-conservative c Dphi/Dt = ... (what the temperature wants:
+  // its source then takes out the released mass's enthalpy, cfd/porous_zone).
   std::vector<double>& mass_source() { return s_m_; }
 
   // Steady: up to `max_iterations` deferred-correction passes, until the normalised
