@@ -70,6 +70,7 @@ outputs:
   - {type: probe, quantities: [duct.y_outlet_H2O, duct.x_outlet_O2, duct.y_outlet_O2, duct.density_all, duct.p_inlet,
                                duct.mass_flow_outlet_O2, duct.mass_flow_inlet_O2]}
   - {type: vtk, every: 0.1 s}
+  - {type: openfoam, every: 0.2 s}
 )";
 
 // Wet 3 mm beads at 420 K held in a column of humid air flowing up at 0.3 m/s: they dry
@@ -156,6 +157,11 @@ TEST_CASE("cfd/porous_zone species: a composition carried through a duct", "[cfd
     REQUIRE(grid->GetCellData()->GetArray(field) != nullptr);
   }
   CHECK(grid->GetCellData()->GetArray("Y_O2")->GetTuple1(5) == Approx(y_O2).epsilon(1e-6));
+  // The OpenFOAM case names each mass fraction by its species, as OpenFOAM's solvers do.
+  for (const char* field : {"H2O", "N2", "O2", "T", "U", "p"}) {
+    INFO(field);
+    CHECK(fs::exists(out / "openfoam" / "0.2" / field));
+  }
 }
 
 TEST_CASE("cfd/porous_zone species: the vapour of drying particles arrives in the cells and leaves by the outlet",
