@@ -1,6 +1,8 @@
 #include "particle/heat_conduction.hpp"
 #include "particle/interior_state.hpp"
 
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -21,6 +23,12 @@ constexpr double kGamma = 2.0 - 1.41421356237309504880;
 constexpr double kA = 1.0 / (kGamma * (2.0 - kGamma));
 constexpr double kB = (1.0 - kGamma) * (1.0 - kGamma) / (kGamma * (2.0 - kGamma));
 constexpr double kC = (1.0 - kGamma) / (2.0 - kGamma);
+
+// Particles solved side by side in one block (solve_block): enough independent division
+// chains to keep the divider busy.
+constexpr std::size_t kLanes = 8;
+// Arrays of L N values in a block's work (lower, diagonal, right-hand side, upper, c, d).
+constexpr std::size_t kBlockArrays = 6;
 
 // Below this many cells the OpenMP fork costs more than it saves.
 constexpr std::size_t kParallelCells = 16384;
@@ -186,8 +194,9 @@ std::vector<std::vector<double>*> HeatConductionBatch::cell_arrays() { return {&
 
 void HeatConductionBatch::resize_work() {
   const std::size_t nc = count_ * cells_;
-  for (auto* v : {&rho_cp_old_, &rho_cp_mid_, &flux_old_, &T_base_, &delta_, &increment1_, &c_, &d_, &T_iterate_})
+  for (auto* v : {&rho_cp_old_, &rho_cp_mid_, &flux_old_, &T_base_, &delta_, &increment1_, &T_iterate_})
     v->assign(nc, 0.0);
+  block_work_.assign(block_work_size() * static_cast<std::size_t>(omp_get_max_threads()), 0.0);
   bad_.assign(count_, 0);
 }
 
@@ -272,7 +281,14 @@ void HeatConductionBatch::explicit_flux(std::size_t p, bool store_flux) {
   F[N - 1] = west + into_surface;
 }
 
-// Assemble and solve the tridiagonal stage system of one particle (Thomas algorithm).
+// Assemble and solve the tridiagonal stage systems of L particles at once (Thomas
+// algorithm). A particle's forward sweep is a chain of dependent divisions, so one particle
+// at a time runs at the latency of the divider; here the rows of the L particles of a block
+// are assembled first (no recursion), then their sweeps run side by side (lane loops inside
+// the cell loops), which keeps the divider busy. Every lane does exactly the arithmetic of a
+// lone particle, in the same order: the result does not depend on the blocking (L = 1 is
+// the lone particle). `work` holds the rows and sweep coefficients of the block (cell i of
+// lane l at i L + l; kBlockArrays L N + N + 1 values).
 // The surface enters only the last row: with y = Ts - base_last and x = delta_last that row
 // reads e x = f + s (y - x) once the forward sweep has eliminated the interior (e, f the
 // last pivot and right-hand side without the surface, s = theta A_s G), so
@@ -280,117 +296,180 @@ void HeatConductionBatch::explicit_flux(std::size_t p, bool store_flux) {
 // The nonlinear surface balance G (T_last - Ts) = alpha (Ts - T_inf) + eps sigma (Ts^4 - T_rad^4)
 // + q_extra then is ONE scalar equation in y, solved by Newton to round-off before the
 // back substitution: radiation costs no extra sweeps and needs no outer iteration.
-HeatConductionBatch::Solved HeatConductionBatch::solve_particle(std::size_t p, const Stage& s) {
-  const std::size_t N = cells_, o = p * N;
-  const Scales g = scales(n_, R_[p], N);
-  const double* Tb = s.base + o;
-  const double* C = rho_cp_.data() + o;
-  const double* C_base = s.rho_cp_base + o;
+// With `iterate`, T_iterate_ receives base + delta (the evaluator's argument next).
+template <std::size_t L>
+HeatConductionBatch::Solved HeatConductionBatch::solve_block(std::size_t first, const Stage& s, bool iterate,
+                                                             double* work) {
+  const std::size_t N = cells_;
   const bool chord = s.rho_cp_base != rho_cp_.data();
-  const double* C_hist = s.rho_cp_history ? s.rho_cp_history + o : nullptr;
-  const double* k = k_.data() + o;
-  const double* Q = Q_.data() + o;
-  const double* F_old = s.explicit_flux ? s.explicit_flux + o : nullptr;
-  const double* hist = s.history ? s.history + o : nullptr;
-  double* c = c_.data() + o;
-  double* d = d_.data() + o;
-  double* x = delta_.data() + o;
   const double th = s.theta;
+  double* lower = work;
+  double* diag = lower + L * N;
+  double* rhs = diag + L * N;
+  double* upper = rhs + L * N;
+  double* c = upper + L * N;
+  double* d = c + L * N;
+  double* K = d + L * N;  // face conductances of one particle, K[0] = K[N] = 0
+  double* x = delta_.data();
+  const double* Tb = s.base;
 
-  // Forward sweep; the last row without its surface term.
-  double K_west = 0.0, c_prev = 0.0, d_prev = 0.0, e = 0.0, f = 0.0;
-  for (std::size_t i = 0; i < N; ++i) {
-    const bool last = (i + 1 == N);
-    const double K_east = last ? 0.0 : g.conductance * unit_area_[i + 1] * face_conductivity(k[i], k[i + 1]);
-    double flux = 0.0;
-    if (i > 0) flux += K_west * (Tb[i - 1] - Tb[i]);
-    if (!last) flux += K_east * (Tb[i + 1] - Tb[i]);
-    const double V = g.volume * unit_volume_[i];
-    const double Ci = chord ? 0.5 * (C[i] + C_base[i]) : C[i];
-    const double M = Ci * V * s.mass_rate;
-    const double diag = M + th * (K_west + K_east);
-    double rhs = th * flux + V * Q[i];
-    if (F_old) rhs += s.explicit_weight * F_old[i];
-    if (hist) rhs += C_hist[i] * V * s.mass_rate * s.history_weight * hist[i];
-    const double lower = -th * K_west;
-    const double pivot = diag - lower * c_prev;
-    if (last) {
-      e = pivot;
-      f = rhs - lower * d_prev;
-      break;
-    }
-    const double inv = 1.0 / pivot;
-    c_prev = -th * K_east * inv;
-    d_prev = (rhs - lower * d_prev) * inv;
-    c[i] = c_prev;
-    d[i] = d_prev;
-    K_west = K_east;
-  }
-
-  // Surface: solve for y = Ts - Tb_last.
-  const double G = k[N - 1] * surface_factor_ / g.dr;
-  const double sG = th * g.surface * G;
-  const double inv_es = 1.0 / (e + sG);
-  const double alpha = alpha_[p], q = q_extra_[p];
-  const double Tl = Tb[N - 1];
-  const double es = eps_[p] * stefan_boltzmann;
-  // conduction through the half cell, G (T_last - Ts) = G (f - e y)/(e + s): affine in y
-  const double g0 = G * f * inv_es, g1 = G * e * inv_es;
-  double y;
-  if (T_fix_[p] > 0.0) {  // Dirichlet: the surface is where the half-cell conductance starts
-    y = T_fix_[p] - Tl;
-  } else if (es == 0.0) {
-    y = (g0 - alpha * (Tl - T_inf_[p]) - q) / (g1 + alpha);
-  } else {
-    // residual concave and decreasing in y: Newton converges monotonically once past the root
-    const double Trad4 = pow4(T_rad_[p]);
-    y = Ts_guess_[p] - Tl;
-    for (int it = 0; it < 100; ++it) {
-      const double Ts = Tl + y, Ts3 = Ts * Ts * Ts;
-      const double r = g0 - g1 * y - alpha * (Ts - T_inf_[p]) - es * (Ts3 * Ts - Trad4) - q;
-      const double step = r / (g1 + alpha + 4.0 * es * Ts3);
-      y += step;
-      if (!(std::abs(step) > 1e-14 * std::abs(Tl + y))) break;
+  // Rows of every lane, cell by cell along its particle.
+  Scales g[L];
+  for (std::size_t l = 0; l < L; ++l) {
+    const std::size_t o = (first + l) * N;
+    g[l] = scales(n_, R_[first + l], N);
+    const double* T = Tb + o;
+    const double* k = k_.data() + o;
+    const double* C = rho_cp_.data() + o;
+    const double* C_base = s.rho_cp_base + o;
+    const double* Q = Q_.data() + o;
+    const double* F_old = s.explicit_flux ? s.explicit_flux + o : nullptr;
+    const double* hist = s.history ? s.history + o : nullptr;
+    const double* C_hist = s.rho_cp_history ? s.rho_cp_history + o : nullptr;
+    K[0] = K[N] = 0.0;
+    for (std::size_t i = 1; i < N; ++i) K[i] = g[l].conductance * unit_area_[i] * face_conductivity(k[i - 1], k[i]);
+    for (std::size_t i = 0; i < N; ++i) {
+      const double K_west = K[i], K_east = K[i + 1];
+      double flux = 0.0;
+      if (i > 0) flux += K_west * (T[i - 1] - T[i]);
+      if (i + 1 < N) flux += K_east * (T[i + 1] - T[i]);
+      const double V = g[l].volume * unit_volume_[i];
+      const double Ci = chord ? 0.5 * (C[i] + C_base[i]) : C[i];
+      const double M = Ci * V * s.mass_rate;
+      double r = th * flux + V * Q[i];
+      if (F_old) r += s.explicit_weight * F_old[i];
+      if (hist) r += C_hist[i] * V * s.mass_rate * s.history_weight * hist[i];
+      const std::size_t j = i * L + l;
+      lower[j] = -th * K_west;
+      diag[j] = M + th * (K_west + K_east);
+      rhs[j] = r;
+      upper[j] = -th * K_east;
     }
   }
-  const double x_last = (f + sG * y) * inv_es;
 
-  // Back substitution, tracking the change against the previous iterate.
+  // Forward sweeps, the lanes side by side; the last row without its surface term.
+  double c_prev[L] = {}, d_prev[L] = {}, e[L], f[L];
+  for (std::size_t i = 0; i + 1 < N; ++i) {
+    for (std::size_t l = 0; l < L; ++l) {
+      const std::size_t j = i * L + l;
+      const double inv = 1.0 / (diag[j] - lower[j] * c_prev[l]);
+      c_prev[l] = upper[j] * inv;
+      d_prev[l] = (rhs[j] - lower[j] * d_prev[l]) * inv;
+      c[j] = c_prev[l];
+      d[j] = d_prev[l];
+    }
+  }
+  for (std::size_t l = 0; l < L; ++l) {
+    const std::size_t j = (N - 1) * L + l;
+    e[l] = diag[j] - lower[j] * c_prev[l];
+    f[l] = rhs[j] - lower[j] * d_prev[l];
+  }
+
+  // Surface: solve for y = Ts - Tb_last, the lanes' Newton iterations side by side.
+  double y[L], Tl[L], G[L], sG[L], inv_es[L], g0[L], g1[L], es[L], Trad4[L] = {};
+  bool active[L];
+  bool any_active = false;
+  for (std::size_t l = 0; l < L; ++l) {
+    const std::size_t p = first + l, last = (first + l) * N + N - 1;
+    G[l] = k_[last] * surface_factor_ / g[l].dr;
+    sG[l] = th * g[l].surface * G[l];
+    inv_es[l] = 1.0 / (e[l] + sG[l]);
+    Tl[l] = Tb[last];
+    es[l] = eps_[p] * stefan_boltzmann;
+    // conduction through the half cell, G (T_last - Ts) = G (f - e y)/(e + s): affine in y
+    g0[l] = G[l] * f[l] * inv_es[l];
+    g1[l] = G[l] * e[l] * inv_es[l];
+    active[l] = false;
+    if (T_fix_[p] > 0.0) {  // Dirichlet: the surface is where the half-cell conductance starts
+      y[l] = T_fix_[p] - Tl[l];
+    } else if (es[l] == 0.0) {
+      y[l] = (g0[l] - alpha_[p] * (Tl[l] - T_inf_[p]) - q_extra_[p]) / (g1[l] + alpha_[p]);
+    } else {
+      // residual concave and decreasing in y: Newton converges monotonically once past the root
+      Trad4[l] = pow4(T_rad_[p]);
+      y[l] = Ts_guess_[p] - Tl[l];
+      active[l] = any_active = true;
+    }
+  }
+  for (int it = 0; it < 100 && any_active; ++it) {
+    any_active = false;
+    for (std::size_t l = 0; l < L; ++l) {
+      if (!active[l]) continue;
+      const std::size_t p = first + l;
+      const double Ts = Tl[l] + y[l], Ts3 = Ts * Ts * Ts;
+      const double r = g0[l] - g1[l] * y[l] - alpha_[p] * (Ts - T_inf_[p]) - es[l] * (Ts3 * Ts - Trad4[l]) - q_extra_[p];
+      const double step = r / (g1[l] + alpha_[p] + 4.0 * es[l] * Ts3);
+      y[l] += step;
+      active[l] = std::abs(step) > 1e-14 * std::abs(Tl[l] + y[l]);
+      any_active = any_active || active[l];
+    }
+  }
+
+  // Back substitution, the lanes side by side, tracking the change against the previous iterate.
+  double change[L], x_next[L];
+  bool finite[L];
+  for (std::size_t l = 0; l < L; ++l) {
+    const std::size_t last = (first + l) * N + N - 1;
+    const double x_last = (f[l] + sG[l] * y[l]) * inv_es[l];
+    change[l] = std::abs(x_last - x[last]);
+    finite[l] = std::isfinite(x_last);
+    x[last] = x_last;
+    if (iterate) T_iterate_[last] = Tb[last] + x_last;
+    x_next[l] = x_last;
+    Ts_guess_[first + l] = Tl[l] + y[l];
+    rate_new_[first + l] = g[l].surface * G[l] * (y[l] - x_last);  // into the particle
+  }
+  for (std::size_t i = N - 1; i-- > 0;) {
+    for (std::size_t l = 0; l < L; ++l) {
+      const std::size_t j = (first + l) * N + i;
+      const double xi = d[i * L + l] - c[i * L + l] * x_next[l];
+      finite[l] = finite[l] && std::isfinite(xi);
+      change[l] = std::max(change[l], std::abs(xi - x[j]));
+      x[j] = xi;
+      if (iterate) T_iterate_[j] = Tb[j] + xi;
+      x_next[l] = xi;
+    }
+  }
   Solved out;
-  double change = std::abs(x_last - x[N - 1]), x_next = x_last;
-  bool finite = std::isfinite(x_last);
-  x[N - 1] = x_last;
-  for (std::size_t j = N - 1; j-- > 0;) {
-    const double xi = d[j] - c[j] * x_next;
-    finite = finite && std::isfinite(xi);
-    change = std::max(change, std::abs(xi - x[j]));
-    x[j] = xi;
-    x_next = xi;
+  for (std::size_t l = 0; l < L; ++l) {
+    const bool ok = finite[l] && std::isfinite(y[l]);
+    bad_[first + l] = ok ? char(0) : char(1);
+    out.finite = out.finite && ok;
+    out.max_change = std::max(out.max_change, change[l]);
   }
-  Ts_guess_[p] = Tl + y;
-  rate_new_[p] = g.surface * G * (y - x_last);  // into the particle
-  out.max_change = change;
-  out.finite = finite && std::isfinite(y);
   return out;
 }
+
+std::size_t HeatConductionBatch::block_work_size() const { return kBlockArrays * kLanes * cells_ + cells_ + 1; }
 
 int HeatConductionBatch::run_stage(const Stage& stage) {
   const bool iterate = static_cast<bool>(evaluator_);
   const std::size_t np = count_, nc = count_ * cells_;
   const bool parallel = nc >= kParallelCells;
+  const std::size_t blocks = np / kLanes;
   std::fill(delta_.begin(), delta_.end(), 0.0);
 
+  const std::size_t stride = block_work_size();
+  if (block_work_.size() < stride * static_cast<std::size_t>(omp_get_max_threads()))
+    block_work_.assign(stride * static_cast<std::size_t>(omp_get_max_threads()), 0.0);
+
   for (int it = 1;; ++it) {
-    if (it > 1) {
-      for (std::size_t j = 0; j < nc; ++j) T_iterate_[j] = stage.base[j] + delta_[j];
-      evaluator_(T_iterate_.data(), nc, rho_cp_.data(), k_.data());
-    }
+    // T_iterate_ = base + delta of the last solve, written by it
+    if (it > 1) evaluator_(T_iterate_.data(), nc, rho_cp_.data(), k_.data());
     double max_change = 0.0;
     bool ok = true;
-#pragma omp parallel for schedule(static) if (parallel) reduction(max : max_change) reduction(&& : ok)
-    for (std::size_t p = 0; p < np; ++p) {
-      const Solved r = solve_particle(p, stage);
-      bad_[p] = r.finite ? char(0) : char(1);
+#pragma omp parallel if (parallel) reduction(max : max_change) reduction(&& : ok)
+    {
+      double* work = block_work_.data() + stride * static_cast<std::size_t>(omp_get_thread_num());
+#pragma omp for schedule(static)
+      for (std::size_t b = 0; b < blocks; ++b) {
+        const Solved r = solve_block<kLanes>(b * kLanes, stage, iterate, work);
+        ok = ok && r.finite;
+        max_change = std::max(max_change, r.max_change);
+      }
+    }
+    for (std::size_t p = blocks * kLanes; p < np; ++p) {
+      const Solved r = solve_block<1>(p, stage, iterate, block_work_.data());
       ok = ok && r.finite;
       max_change = std::max(max_change, r.max_change);
     }

@@ -12,7 +12,8 @@
 // last cell centre to the surface: second order. Time: TR-BDF2 by default (one-step,
 // second order, L-stable: no Crank-Nicolson ringing when a cold particle meets a hot gas;
 // Bank et al. 1985, Hosea & Shampine 1996), Crank-Nicolson or backward Euler on request.
-// Each stage is one tridiagonal (Thomas) solve per particle; the T^4 radiation touches only
+// Each stage is one tridiagonal (Thomas) solve per particle, eight particles' sweeps run side
+// by side (bit for bit the lone particle's arithmetic); the T^4 radiation touches only
 // its last row, so after the forward sweep the surface balance is one scalar equation in
 // Ts, solved by Newton to round-off inside the solve (no outer iteration for radiation).
 // Temperature-dependent properties are converged by Picard iteration over the whole batch,
@@ -225,7 +226,10 @@ class HeatConductionBatch {
   };
 
   void explicit_flux(std::size_t p, bool store_flux);
-  Solved solve_particle(std::size_t p, const Stage& stage);
+  // Solves particles first .. first + L - 1 (solve_block in the .cpp); L = 1 is one particle.
+  template <std::size_t L>
+  Solved solve_block(std::size_t first, const Stage& stage, bool iterate, double* work);
+  std::size_t block_work_size() const;  // values of `work` one thread needs
   int run_stage(const Stage& stage);
   double solve_surface(std::size_t p, double T_last, double k_last) const;
   void compute_centre_and_mean(std::size_t p);
@@ -259,7 +263,7 @@ class HeatConductionBatch {
   std::vector<double> T_base_;      // T at the start of the BDF2 stage (TR-BDF2)
   std::vector<double> delta_;       // the unknown of a stage: increment over its base state
   std::vector<double> increment1_;  // increment of the trapezoidal stage (TR-BDF2 history)
-  std::vector<double> c_, d_;       // Thomas sweep coefficients
+  std::vector<double> block_work_;  // per thread: rows and sweep coefficients of one block (solve_block)
   std::vector<double> T_iterate_;   // base + delta, the argument of the evaluator
   std::vector<double> Ts_guess_;    // per particle: surface temperature of the last solve (Newton start)
   std::vector<double> rate_old_;    // per particle: surface heat rate at the start of the step (per unit angle)

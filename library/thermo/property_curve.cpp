@@ -76,6 +76,16 @@ PropertyCurve PropertyCurve::table(std::vector<double> temperatures, std::vector
   for (std::size_t i = 0; i + 1 < c.t_.size(); ++i) c.slope_[i] = (c.v_[i + 1] - c.v_[i]) / (c.t_[i + 1] - c.t_[i]);
   for (std::size_t i = 1; i < c.t_.size(); ++i)
     c.cumulative_[i] = c.cumulative_[i - 1] + 0.5 * (c.v_[i] + c.v_[i - 1]) * (c.t_[i] - c.t_[i - 1]);
+  // four buckets per interval on average: mostly none or one correction step
+  const std::size_t intervals = std::max<std::size_t>(1, c.t_.size() - 1);
+  c.bucket_.assign(4 * intervals, 0);
+  const double span = c.t_.back() - c.t_.front();
+  c.bucket_scale_ = span > 0.0 ? static_cast<double>(c.bucket_.size()) / span : 0.0;
+  for (std::size_t b = 0; b < c.bucket_.size(); ++b) {
+    const double edge = c.t_.front() + span * static_cast<double>(b) / static_cast<double>(c.bucket_.size());
+    const auto it = std::upper_bound(c.t_.begin(), c.t_.end(), edge);
+    c.bucket_[b] = std::min(static_cast<std::size_t>(it - c.t_.begin()) - 1, intervals - 1);
+  }
   return c;
 }
 
@@ -100,48 +110,46 @@ double PropertyCurve::operator()(double T) const {
   return 0.0;
 }
 
+// The interval of T comes from the bucket T falls in (bucket_ holds the interval of each
+// bucket's lower edge), corrected by a step or two: the same interval a binary search
+// finds, without its unpredictable branches.
 double PropertyCurve::table_value(double T) const {
-  std::size_t hint = 0;
-  return table_value(T, hint);
-}
-
-double PropertyCurve::table_value(double T, std::size_t& hint) const {
   if (T <= t_.front()) return v_.front();
   if (T >= t_.back()) return v_.back();
-  std::size_t i = hint;
-  if (!(i + 1 < t_.size() && t_[i] <= T && T < t_[i + 1])) [[unlikely]] {
-    const auto it = std::upper_bound(t_.begin(), t_.end(), T);
-    i = static_cast<std::size_t>(it - t_.begin()) - 1;
-    hint = i;
-  }
+  const double u = (T - t_.front()) * bucket_scale_;
+  const std::size_t top = bucket_.size() - 1;
+  std::size_t i = bucket_[u < static_cast<double>(top) ? static_cast<std::size_t>(u) : top];  // NaN: the top
+  while (T >= t_[i + 1]) ++i;
+  while (T < t_[i]) --i;
   return v_[i] + (T - t_[i]) * slope_[i];
 }
 
 // One dispatch on the form for the whole array; each form is a plain loop.
 template <class Op>
-void PropertyCurve::apply(const double* T, std::size_t n, double* out, Op op) const {
+void PropertyCurve::apply(const double* T, std::size_t n, Op op) const {
   switch (form_) {
     case Form::Constant:
-      for (std::size_t i = 0; i < n; ++i) out[i] = op(out[i], constant_);
+      for (std::size_t i = 0; i < n; ++i) op(i, constant_);
       return;
     case Form::Polynomial:
-      for (std::size_t i = 0; i < n; ++i) out[i] = op(out[i], poly(std::clamp(T[i], lo_, hi_) - origin_));
+      for (std::size_t i = 0; i < n; ++i) op(i, poly(std::clamp(T[i], lo_, hi_) - origin_));
       return;
-    case Form::Table: {
-      // neighbouring entries (cells of one particle) mostly fall in the same interval
-      std::size_t hint = 0;
-      for (std::size_t i = 0; i < n; ++i) out[i] = op(out[i], table_value(T[i], hint));
+    case Form::Table:
+      for (std::size_t i = 0; i < n; ++i) op(i, table_value(T[i]));
       return;
-    }
   }
 }
 
 void PropertyCurve::evaluate(const double* T, std::size_t n, double* out) const {
-  apply(T, n, out, [](double, double v) { return v; });
+  apply(T, n, [out](std::size_t i, double v) { out[i] = v; });
 }
 
 void PropertyCurve::multiply(const double* T, std::size_t n, double* inout) const {
-  apply(T, n, inout, [](double o, double v) { return o * v; });
+  apply(T, n, [inout](std::size_t i, double v) { inout[i] *= v; });
+}
+
+void PropertyCurve::add_weighted(const double* T, std::size_t n, const double* weight, double* inout) const {
+  apply(T, n, [inout, weight](std::size_t i, double v) { inout[i] += weight[i] * v; });
 }
 
 double PropertyCurve::antiderivative(double T) const {

@@ -12,7 +12,7 @@
 // Polynomial coefficients are in `unit` per K^k; table values may carry their own unit.
 // Outside `range` (polynomial) or the table ends the value is held constant, and the
 // antiderivative continues linearly, so f and its integral stay consistent everywhere.
-// Evaluation is branch-light and allocation-free (tables: one binary search).
+// Evaluation is branch-light and allocation-free (tables: a bucket lookup).
 #pragma once
 
 #include <array>
@@ -55,6 +55,8 @@ class PropertyCurve {
   // particle interiors evaluate their properties this way for a whole batch at a time.
   void evaluate(const double* T, std::size_t n, double* out) const;
   void multiply(const double* T, std::size_t n, double* inout) const;
+  // inout[i] += weight[i] * f(T[i]) (a property carried per unit of a per-cell amount).
+  void add_weighted(const double* T, std::size_t n, const double* weight, double* inout) const;
   // F with F' = f; only differences are meaningful.
   double antiderivative(double T) const;
   double integral(double t_from, double t_to) const { return antiderivative(t_to) - antiderivative(t_from); }
@@ -67,9 +69,8 @@ class PropertyCurve {
   double poly(double u) const;        // sum a_k u^k
   double poly_integral(double u) const;  // sum a_k u^(k+1)/(k+1)
   double table_value(double T) const;    // piecewise linear, constant beyond the ends
-  double table_value(double T, std::size_t& hint) const;  // tries interval `hint` first, updates it
   template <class Op>
-  void apply(const double* T, std::size_t n, double* out, Op op) const;  // out[i] = op(out[i], f(T[i]))
+  void apply(const double* T, std::size_t n, Op op) const;  // op(i, f(T[i])) for i < n
 
   Form form_ = Form::Constant;
   double constant_ = 0.0;
@@ -80,6 +81,8 @@ class PropertyCurve {
   double lo_ = -std::numeric_limits<double>::infinity();
   double hi_ = std::numeric_limits<double>::infinity();
   std::vector<double> t_, v_, cumulative_, slope_;  // table nodes, integral from t_[0], slopes
+  std::vector<std::size_t> bucket_;  // table: interval of each of the equal buckets over [t_[0], t_.back()]
+  double bucket_scale_ = 0.0;        // buckets per K
   std::string source_;
 };
 

@@ -161,13 +161,9 @@ double MoistureProcess::temperature_after(double T, double w_after, double dE) c
 void MoistureProcess::adjust_properties(const double* T, std::size_t count, double* rho_cp, double* k) const {
   const double ck = k_per_moisture_;
   const auto moisture = field(ids_.moisture);
-  cp_water_.resize(count);
-  water_.liquid().cp_curve().evaluate(T, count, cp_water_.data());
-  for (std::size_t j = 0; j < count; ++j) {
-    const double w = moisture[j];
-    rho_cp[j] += w * cp_water_[j];
-    k[j] += ck * w;
-  }
+  water_.liquid().cp_curve().add_weighted(T, count, moisture.data(), rho_cp);
+  if (ck == 0.0) return;  // k + 0 w is k
+  for (std::size_t j = 0; j < count; ++j) k[j] += ck * moisture[j];
 }
 
 void MoistureProcess::begin_update(const particle::ProcessContext& ctx, double) {

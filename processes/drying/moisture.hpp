@@ -147,7 +147,6 @@ class MoistureProcess : public particle::Process {
   struct Views {
     std::span<double> w, evaporated, condensed, vapour_enthalpy;
   } now_;
-  mutable std::vector<double> cp_water_;  // adjust_properties() scratch (called by one thread)
   std::vector<double> step_net_;          // per particle, kg of vapour released in this step (scratch)
 
  private:
