@@ -585,3 +585,57 @@ TEST_CASE("a fixed surface temperature is checkpointed; a state of version 1 (no
   CHECK(c.fixed_surface_temperature()[1] == 0.0);
   for (std::size_t j = 0; j < 12; ++j) CHECK(c.temperature()[j] == a.temperature()[j]);
 }
+
+TEST_CASE("a block of particles solved side by side gives each particle its own solution", "[particle][heat]") {
+  // 11 particles: one block of eight side by side and three solved one by one. Each has its
+  // own radius and surface (radiating, convective only, a fixed surface temperature), and
+  // temperature-dependent properties make every stage iterate.
+  const std::size_t N = 11, cells = 7;
+  auto evaluator = [](const double* T, std::size_t count, double* rho_cp, double* k) {
+    for (std::size_t j = 0; j < count; ++j) {
+      rho_cp[j] = 1e6 * (1.0 + 1e-3 * (T[j] - 300.0));
+      k[j] = 0.5 + 2e-4 * T[j];
+    }
+  };
+  auto setup = [&](HeatConductionBatch& b, std::size_t slot, std::size_t which) {
+    const double x = static_cast<double>(which);
+    b.radius()[slot] = 1e-3 * (1.0 + 0.4 * x);
+    b.heat_transfer_coefficient()[slot] = 40.0 + 15.0 * x;
+    b.ambient_temperature()[slot] = 700.0 + 20.0 * x;
+    b.emissivity()[slot] = which % 3 == 1 ? 0.0 : 0.8;
+    b.radiation_temperature()[slot] = 900.0;
+    b.fixed_surface_temperature()[slot] = which % 5 == 2 ? 600.0 : 0.0;
+  };
+  HeatConductionBatch all(Shape::Sphere, cells, N);
+  all.set_property_evaluator(evaluator);
+  for (std::size_t p = 0; p < N; ++p) setup(all, p, p);
+  std::vector<HeatConductionBatch> alone;
+  for (std::size_t p = 0; p < N; ++p) {
+    alone.emplace_back(Shape::Sphere, cells, 1);
+    setup(alone.back(), 0, p);
+    alone.back().set_property_evaluator(evaluator);
+  }
+  for (int n = 0; n < 10; ++n) {
+    all.step(0.5);
+    CHECK(all.last_iterations() > 1);
+    for (auto& one : alone) one.step(0.5);
+  }
+  // The batch iterates until its slowest particle has converged, a particle alone until it
+  // has: the two agree within what the Picard tolerance (1e-7 K) leaves over 10 steps, 1e-9
+  // relative. A batch of copies of one particle iterates as that particle alone does, so
+  // there the blocking must change nothing at all:
+  HeatConductionBatch copies(Shape::Sphere, cells, N);
+  copies.set_property_evaluator(evaluator);
+  for (std::size_t p = 0; p < N; ++p) setup(copies, p, 4);
+  for (int n = 0; n < 10; ++n) copies.step(0.5);
+  for (std::size_t p = 0; p < N; ++p) {
+    INFO("particle " << p);
+    for (std::size_t i = 0; i < cells; ++i) {
+      CHECK(copies.temperature()[copies.index(p, i)] == alone[4].temperature()[i]);
+      CHECK(all.temperature()[all.index(p, i)] == Approx(alone[p].temperature()[i]).epsilon(1e-9));
+    }
+    CHECK(copies.surface_heat()[p] == alone[4].surface_heat()[0]);
+    CHECK(copies.surface_temperature()[p] == alone[4].surface_temperature()[0]);
+    CHECK(all.surface_temperature()[p] == Approx(alone[p].surface_temperature()[0]).epsilon(1e-9));
+  }
+}

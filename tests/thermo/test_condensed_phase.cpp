@@ -193,3 +193,35 @@ TEST_CASE("batch evaluation equals point evaluation for every form", "[thermo][c
     }
   }
 }
+
+TEST_CASE("table lookup: the interval of the nodes around T, also on nodes, near them and between buckets", "[thermo][condensed]") {
+  // Uneven nodes (spacings from 0.2 K to 500 K, as in WO3's cp table at its transition):
+  // the value must be the straight line between the two nodes around T, bit for bit.
+  const std::vector<double> t = {100.0, 100.2, 150.0, 650.0, 651.0, 652.5, 1000.0};
+  const std::vector<double> v = {1.0, 2.0, -3.0, 7.5, 7.0, 9.0, 4.0};
+  const PropertyCurve c = PropertyCurve::table(t, v);
+  auto reference = [&](double T) {
+    if (T <= t.front()) return v.front();
+    if (T >= t.back()) return v.back();
+    std::size_t i = 0;
+    while (!(t[i] <= T && T < t[i + 1])) ++i;
+    return v[i] + (T - t[i]) * ((v[i + 1] - v[i]) / (t[i + 1] - t[i]));
+  };
+  std::vector<double> T = {-5.0, 99.0, 2000.0};
+  for (double node : t)
+    for (double offset : {-1e-9, 0.0, 1e-9, 0.05, 0.1})
+      T.push_back(node + offset);
+  for (int n = 0; n <= 4000; ++n) T.push_back(95.0 + 0.2275 * n);  // across every bucket
+  std::vector<double> out(T.size()), w(T.size()), acc(T.size(), 0.5);
+  for (std::size_t i = 0; i < T.size(); ++i) w[i] = 0.001 * static_cast<double>(i % 17);
+  c.evaluate(T.data(), T.size(), out.data());
+  c.add_weighted(T.data(), T.size(), w.data(), acc.data());
+  for (std::size_t i = 0; i < T.size(); ++i) {
+    INFO("T = " << T[i] << " K");
+    REQUIRE(out[i] == reference(T[i]));
+    REQUIRE(c(T[i]) == reference(T[i]));
+    REQUIRE(acc[i] == 0.5 + w[i] * reference(T[i]));
+  }
+  const double nan = std::nan("");
+  CHECK(std::isnan(c(nan)));
+}
