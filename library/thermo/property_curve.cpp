@@ -113,7 +113,7 @@ double PropertyCurve::operator()(double T) const {
 // The interval of T comes from the bucket T falls in (bucket_ holds the interval of each
 // bucket's lower edge), corrected by a step or two: the same interval a binary search
 // finds, without its unpredictable branches.
-double PropertyCurve::table_value(double T) const {
+inline double PropertyCurve::table_value(double T) const {
   if (T <= t_.front()) return v_.front();
   if (T >= t_.back()) return v_.back();
   const double u = (T - t_.front()) * bucket_scale_;
