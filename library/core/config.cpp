@@ -306,7 +306,18 @@ void Config::set(const std::string& assignment) {
   const auto eq = assignment.find('=');
   if (eq == std::string::npos || eq == 0) throw InputError(here, "expected path.to.key=value");
   const std::string path = assignment.substr(0, eq);
-  const std::string value = assignment.substr(eq + 1);
+  const std::string text = assignment.substr(eq + 1);
+  // A value written as a flow list or map (--set bed.gravity=[0,0,-9.81]) is that list or
+  // map; anything else is the scalar as written.
+  YAML::Node value(text);
+  const auto first = text.find_first_not_of(" \t");
+  if (first != std::string::npos && (text[first] == '[' || text[first] == '{')) {
+    try {
+      value = YAML::Load(text);
+    } catch (const YAML::Exception& e) {
+      throw InputError(here, "the value '" + text + "' is not a valid YAML list or map: " + e.msg);
+    }
+  }
   std::vector<std::string> parts;
   std::stringstream ss(path);
   for (std::string part; std::getline(ss, part, '.');) parts.push_back(part);
@@ -330,8 +341,9 @@ void Config::set(const std::string& assignment) {
       cur.reset(cur[idx]);
     } else if (cur.IsMap()) {
       if (last) {
-        if (cur[key] && !cur[key].IsScalar() && !cur[key].IsNull())
-          throw InputError(here, "'" + child_path(walked, key) + "' is not a single value");
+        if (cur[key] && !cur[key].IsScalar() && !cur[key].IsNull() && cur[key].Type() != value.Type())
+          throw InputError(here, "'" + child_path(walked, key) + "' is " +
+                                     (cur[key].IsSequence() ? "a list: give one as [a, b, ...]" : "a map: give one as {key: value, ...}"));
         if (!cur[key] && created_) (*created_)[child_path(path_, child_path(walked, key))] = assignment;
         cur[key] = value;
         return;

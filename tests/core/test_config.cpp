@@ -62,7 +62,7 @@ TEST_CASE("schema checks keys, units, bounds and defaults", "[core][schema]") {
                     Catch::Contains("did you mean 'sphere'"));
 }
 
-TEST_CASE("set overrides scalars by path", "[core][config]") {
+TEST_CASE("set overrides scalars, lists and maps by path", "[core][config]") {
   auto c = Config::parse_string("components:\n  ice: {diameter: 36 mm}\nlist: [1, 2]\n", "f.yaml");
   c.set("components.ice.diameter=30 mm");
   CHECK(c["components"]["ice"]["diameter"].quantity("m") == Approx(0.030));
@@ -74,6 +74,18 @@ TEST_CASE("set overrides scalars by path", "[core][config]") {
   CHECK_THROWS_AS(c.set("nonsense"), InputError);
   CHECK_THROWS_WITH(c.set("ice.diameter=1"), Catch::Contains("did you mean 'components.ice.diameter'"));
   CHECK_THROWS_WITH(c.set("zzz.diameter=1"), Catch::Contains("no key 'zzz' at the top level"));
+  // Lists and maps in YAML's flow form: a new key, or a list for a list.
+  c.set("components.ice.gravity=[0, 0, -9.81 m/s2]");
+  REQUIRE(c["components"]["ice"]["gravity"].size() == 3);
+  CHECK(c["components"]["ice"]["gravity"][2].quantity("m/s2") == Approx(-9.81));
+  c.set("list=[7, 8, 9]");
+  CHECK(c["list"].size() == 3);
+  CHECK(c["list"][2].number() == 9.0);
+  c.set("components.ice.surface={temperature: 300 K}");
+  CHECK(c["components"]["ice"]["surface"]["temperature"].quantity("K") == Approx(300.0));
+  CHECK_THROWS_WITH(c.set("list=3"), Catch::Contains("'list' is a list: give one as [a, b, ...]"));
+  CHECK_THROWS_WITH(c.set("components.ice=[1]"), Catch::Contains("is a map"));
+  CHECK_THROWS_WITH(c.set("list=[1, 2"), Catch::Contains("not a valid YAML list or map"));
 }
 
 TEST_CASE("registry lists valid names closest first on a miss", "[core][registry]") {
