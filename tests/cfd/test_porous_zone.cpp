@@ -322,6 +322,55 @@ TEST_CASE("cfd/porous_zone: a bed in hot upflow, coupled, restarts bit for bit",
                                  xdem::testing::checkpoint_state(b / "checkpoint_0.04s.h5"));
 }
 
+TEST_CASE("cfd/porous_zone: a mass-flux inlet brings its mass flow whatever the gas's temperature", "[cfd][cli]") {
+  // Air at 600 K enters a duct of air at 300 K through a mass-flux inlet (0.3 kg/(m2 s)), the
+  // Darcy-Forchheimer block in its middle, slip walls: the mass flow through the inlet and,
+  // once the hot gas fills the duct, through the outlet is G A, and the inlet's velocity is
+  // G over the density of air at 600 K (about 0.59 kg/m3 at 1 atm, the zone's own gas
+  // averaged over the duct once the hot gas fills it), about 0.51 m/s.
+  std::string text = kDuct;
+  auto replace = [&](const std::string& from, const std::string& to) { replace_once(text, from, to); };
+  replace("time: {end: 1 s, coupling: 1 s}", "time: {end: 2 s, coupling: 0.5 s}");
+  replace("cells: [60, 10, 10]", "cells: [30, 1, 1]");
+  replace("zones: {block:", "zones: {all: {min: [0, 0, 0], max: [0.3 m, 0.05 m, 0.05 m]}, block:");
+  replace("fluid: {density: 1 kg/m3, viscosity: 1.5e-5 Pa s}\n    energy: false", "fluid: {name: air}");
+  replace("inlet: {type: inlet, velocity: [0.2 m/s, 0, 0]}", "inlet: {type: inlet, mass_flux: 0.3 kg/(m2 s), temperature: 600 K}");
+  for (const char* w : {"ymin", "ymax", "zmin", "zmax"})
+    replace(std::string(w) + ": {type: wall}", std::string(w) + ": {type: symmetry}");
+  replace("quantities: [duct.pressure_drop, duct.mass_flow_outlet, duct.mass_flow_inlet]",
+          "every: 0.5 s, quantities: [duct.mass_flow_inlet, duct.mass_flow_outlet, duct.T_outlet, duct.momentum_flow_inlet, duct.density_all]");
+  const fs::path fs_path = write_flowsheet("mass_flux_duct", text);
+  const fs::path out = scratch("mass_flux_duct_out");
+  const auto r = run_xdem("run '" + fs_path.string() + "' -q -o '" + out.string() + "'");
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  const double area = 0.05 * 0.05, G = 0.3;
+  const double m_in = last_probe(out / "probes.csv", "duct.mass_flow_inlet");
+  const double m_out = last_probe(out / "probes.csv", "duct.mass_flow_outlet");
+  const double T_out = last_probe(out / "probes.csv", "duct.T_outlet");
+  // Momentum in through the inlet: (G A) times the inlet velocity along its outward normal.
+  const double u_in = last_probe(out / "probes.csv", "duct.momentum_flow_inlet") / (G * area);
+  INFO("inlet " << m_in << " kg/s, outlet " << m_out << " kg/s, outlet at " << T_out << " K, inlet velocity " << u_in
+                << " m/s");
+  CHECK(m_in == Approx(-G * area).epsilon(1e-12));
+  CHECK(m_out == Approx(G * area).epsilon(1e-6));
+  CHECK(T_out == Approx(600.0).epsilon(1e-3));
+  const double rho_600 = last_probe(out / "probes.csv", "duct.density_all");
+  CHECK(rho_600 == Approx(0.59).epsilon(0.01));
+  CHECK(u_in == Approx(G / rho_600).epsilon(1e-3));  // the duct's mean gas within ~0.2 K of 600 K
+  // Not both, and not on an outlet.
+  std::string both = text;
+  replace_once(both, "mass_flux: 0.3 kg/(m2 s)", "mass_flux: 0.3 kg/(m2 s), velocity: [0.2 m/s, 0, 0]");
+  const auto rb = run_xdem("check '" + write_flowsheet("mass_flux_both", both).string() + "'");
+  CHECK(rb.status == 2);
+  CHECK(rb.output.find("a 'velocity' or a 'mass_flux', not both") != std::string::npos);
+  std::string outlet = text;
+  replace_once(outlet, "outlet: {type: outlet}", "outlet: {type: outlet, mass_flux: 1 kg/(m2 s)}");
+  const auto ro = run_xdem("check '" + write_flowsheet("mass_flux_outlet", outlet).string() + "'");
+  CHECK(ro.status == 2);
+  CHECK(ro.output.find("only an inlet takes a 'mass_flux'") != std::string::npos);
+}
+
 TEST_CASE("cfd/porous_zone: the momentum the gas loses is the momentum the bed gains", "[cfd][cli][conservation]") {
   // A bed held in place (150 beads at random positions) in steady upflow between slip walls:
   // the gas's momentum balance over the column, A (p_in - p_out) = F_bed + rho g int eps dV

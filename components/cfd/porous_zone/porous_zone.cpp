@@ -41,6 +41,7 @@ struct BoundarySetting {
   BoundaryKind kind = BoundaryKind::Wall;
   Vec3 velocity{};
   std::optional<thermo::PropertyCurve> schedule;  // factor on the inlet velocity against time
+  std::optional<double> mass_flux;                // kg/(m2 s), inward: an inlet given by its mass flux
   double pressure = 0.0;                  // Pa relative to the operating pressure (outlet)
   std::optional<double> temperature;      // K (inlet: required with energy; wall: fixed T)
   double temperature_start = 0.0;         // s: an inlet's temperature holds from then on
@@ -54,6 +55,10 @@ std::shared_ptr<Schema> boundary_schema() {
             "fixed temperature), symmetry (slip plane), empty (front and back of a 2D mesh)")
       .required();
   s->vector("velocity", "m/s", "inlet velocity (superficial: the flow that enters, whatever the porosity behind)").size(3);
+  s->quantity("mass_flux", "kg/(m2 s)",
+              "inlet, instead of a velocity: the mass flux entering normal to the patch (superficial); the velocity "
+              "follows from the density of the gas entering, at the inlet's temperature and composition")
+      .positive();
   s->list("velocity_schedule", "inlet: a factor on the velocity against time, [[time, factor], ...], linear between the "
                                "points and held beyond them (a flow ramped up: [[0 s, 0], [1 s, 0], [5 s, 2]])");
   s->quantity("pressure", "Pa", "outlet pressure, relative to the zone's operating pressure").defaults("0 Pa");
@@ -265,14 +270,23 @@ class PorousZone final : public Component {
                : type == "symmetry" ? BoundaryKind::Symmetry
                                     : BoundaryKind::Empty;
       if (s.kind == BoundaryKind::Inlet) {
-        if (!b.given("velocity")) b.fail("type", "an inlet needs a 'velocity'");
-        const auto u = b.vector("velocity");
-        s.velocity = Vec3{u[0], u[1], u[2]};
+        if (b.given("velocity") && b.given("mass_flux"))
+          b.fail("mass_flux", "an inlet takes a 'velocity' or a 'mass_flux', not both");
+        if (!b.given("velocity") && !b.given("mass_flux"))
+          b.fail("type", "an inlet needs a 'velocity' (or a 'mass_flux')");
+        if (b.given("mass_flux")) {
+          s.mass_flux = b.quantity("mass_flux");
+        } else {
+          const auto u = b.vector("velocity");
+          s.velocity = Vec3{u[0], u[1], u[2]};
+        }
         if (b.given("velocity_schedule"))
           s.schedule = thermo::PropertyCurve::read_table(b.node("velocity_schedule"), "s", "t",
                                                          [](const Config& cell) { return cell.quantity("1"); });
       } else if (b.given("velocity")) {
         b.fail("velocity", "only an inlet takes a 'velocity'");
+      } else if (b.given("mass_flux")) {
+        b.fail("mass_flux", "only an inlet takes a 'mass_flux'");
       } else if (b.given("velocity_schedule")) {
         b.fail("velocity_schedule", "only an inlet takes a 'velocity_schedule'");
       }
@@ -406,6 +420,13 @@ class PorousZone final : public Component {
     }
     setup_species_equations();
     update_properties();
+    // Mass-flux inlets: their velocity from the density of the gas they bring.
+    for (std::size_t k = 0; k < mesh_->patches().size(); ++k) {
+      const BoundarySetting& b = boundaries_.at(mesh_->patches()[k].name);
+      if (b.kind == BoundaryKind::Inlet && b.mass_flux)
+        set_inlet_velocity(static_cast<int>(k), b, b.schedule ? (*b.schedule)(0.0) : 1.0);
+    }
+    U_->correct_boundary();
 
     // Coupling to particles.
     const Parameters cp = p.nested("coupling");
@@ -939,6 +960,41 @@ class PorousZone final : public Component {
   }
 
  private:
+  // Inlet patch k's velocity, times `factor`: the given velocity, or for a mass-flux inlet
+  // G / rho_in along the inward normal of each face, with the flow solver's density on those
+  // faces set to rho_in so that the faces carry G exactly.
+  void set_inlet_velocity(int k, const BoundarySetting& b, double factor) {
+    auto& bc = dynamic_cast<fluid::FixedValue<Vec3>&>(U_->bc(k));
+    if (!b.mass_flux) {
+      for (auto& v : bc.values()) v = factor * b.velocity;
+      return;
+    }
+    const fluid::Patch& patch = mesh_->patches()[static_cast<std::size_t>(k)];
+    const double rho_in = inlet_density(b);
+    const long ni = mesh_->n_internal_faces();
+    for (long f = patch.start; f < patch.start + patch.size; ++f) {
+      bc.values()[static_cast<std::size_t>(f - patch.start)] =
+          (-factor * *b.mass_flux / rho_in) * normalized(mesh_->face_areas()[f]);
+      flow_->boundary_density()[static_cast<std::size_t>(f - ni)] = rho_in;
+    }
+  }
+
+  // The density of the gas an inlet brings: at its temperature (the zone's initial one
+  // without energy) and the operating pressure, with its composition where the zone carries
+  // species; a constant fluid's density otherwise.
+  double inlet_density(const BoundarySetting& b) const {
+    if (!variable_density_) return flow_->settings().density;
+    const double T = energy_on_ && b.temperature ? *b.temperature : T0_;
+    if (mixture_) {
+      std::vector<double> x = mixture_->mole_fractions();
+      if (!b.composition.empty())
+        for (std::size_t k = 0; k < species_.size(); ++k)
+          x[k] = b.composition.count(species_[k]) ? b.composition.at(species_[k]) : 0.0;
+      return p_op_ * mixture_->molar_mass(x) / (thermo::kGasConstant * T);
+    }
+    return model_->properties(T, p_op_).density;
+  }
+
   // The scheduled inlets' velocities at time t (the end of the step being solved).
   void set_inlet_velocities(double t) {
     bool changed = false;
@@ -946,9 +1002,7 @@ class PorousZone final : public Component {
     for (std::size_t k = 0; k < patches.size(); ++k) {
       const BoundarySetting& b = boundaries_.at(patches[k].name);
       if (!b.schedule) continue;
-      auto& bc = dynamic_cast<fluid::FixedValue<Vec3>&>(U_->bc(static_cast<int>(k)));
-      const Vec3 u = (*b.schedule)(t) * b.velocity;
-      for (auto& v : bc.values()) v = u;
+      set_inlet_velocity(static_cast<int>(k), b, (*b.schedule)(t));
       changed = true;
     }
     if (changed) U_->correct_boundary();
