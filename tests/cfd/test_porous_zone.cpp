@@ -358,6 +358,17 @@ TEST_CASE("cfd/porous_zone: a mass-flux inlet brings its mass flow whatever the 
   const double rho_600 = last_probe(out / "probes.csv", "duct.density_all");
   CHECK(rho_600 == Approx(0.59).epsilon(0.01));
   CHECK(u_in == Approx(G / rho_600).epsilon(1e-3));  // the duct's mean gas within ~0.2 K of 600 K
+  // A velocity inlet brings the gas at its own temperature too: rho(600 K) u, not the
+  // density of the 300 K gas the duct started with.
+  std::string velocity = text;
+  replace_once(velocity, "mass_flux: 0.3 kg/(m2 s)", "velocity: [0.5 m/s, 0, 0]");
+  const fs::path out_v = scratch("velocity_duct_out");
+  const auto rv = run_xdem("run '" + write_flowsheet("velocity_duct", velocity).string() + "' -q -o '" + out_v.string() + "'");
+  INFO(rv.output);
+  REQUIRE(rv.status == 0);
+  const double m_v = last_probe(out_v / "probes.csv", "duct.mass_flow_inlet");
+  INFO("velocity inlet: " << m_v << " kg/s");
+  CHECK(-m_v == Approx(rho_600 * 0.5 * area).epsilon(1e-3));
   // Not both, and not on an outlet.
   std::string both = text;
   replace_once(both, "mass_flux: 0.3 kg/(m2 s)", "mass_flux: 0.3 kg/(m2 s), velocity: [0.2 m/s, 0, 0]");

@@ -420,13 +420,8 @@ class PorousZone final : public Component {
     }
     setup_species_equations();
     update_properties();
-    // Mass-flux inlets: their velocity from the density of the gas they bring.
-    for (std::size_t k = 0; k < mesh_->patches().size(); ++k) {
-      const BoundarySetting& b = boundaries_.at(mesh_->patches()[k].name);
-      if (b.kind == BoundaryKind::Inlet && b.mass_flux)
-        set_inlet_velocity(static_cast<int>(k), b, b.schedule ? (*b.schedule)(0.0) : 1.0);
-    }
-    U_->correct_boundary();
+    // The inlets' velocities and the density of the gas they bring.
+    set_inlet_velocities(0.0);
 
     // Coupling to particles.
     const Parameters cp = p.nested("coupling");
@@ -940,6 +935,9 @@ class PorousZone final : public Component {
     heat_into_gas_ = tot[3];
     heat_deposited_ = in.read_doubles(group + "/heat_deposited").at(0);
     if (mixture_) restore_species(in, group + "/species");
+    // The inlets' temperatures as the run had them at this time (they set the density of
+    // the gas the next step brings in).
+    if (energy_) switch_inlet_temperatures(time_, step_);
     update_properties();
     update_coupling_fields();
   }
@@ -961,48 +959,50 @@ class PorousZone final : public Component {
 
  private:
   // Inlet patch k's velocity, times `factor`: the given velocity, or for a mass-flux inlet
-  // G / rho_in along the inward normal of each face, with the flow solver's density on those
-  // faces set to rho_in so that the faces carry G exactly.
+  // G / rho_in along the inward normal of each face; the flow solver's density on those
+  // faces is rho_in, the gas that comes in (so that a mass-flux inlet's faces carry G
+  // exactly, and a velocity inlet's rho_in u).
   void set_inlet_velocity(int k, const BoundarySetting& b, double factor) {
     auto& bc = dynamic_cast<fluid::FixedValue<Vec3>&>(U_->bc(k));
-    if (!b.mass_flux) {
-      for (auto& v : bc.values()) v = factor * b.velocity;
-      return;
-    }
     const fluid::Patch& patch = mesh_->patches()[static_cast<std::size_t>(k)];
-    const double rho_in = inlet_density(b);
+    const double rho_in = inlet_density(k, b);
     const long ni = mesh_->n_internal_faces();
     for (long f = patch.start; f < patch.start + patch.size; ++f) {
       bc.values()[static_cast<std::size_t>(f - patch.start)] =
-          (-factor * *b.mass_flux / rho_in) * normalized(mesh_->face_areas()[f]);
+          b.mass_flux ? (-factor * *b.mass_flux / rho_in) * normalized(mesh_->face_areas()[f]) : factor * b.velocity;
       flow_->boundary_density()[static_cast<std::size_t>(f - ni)] = rho_in;
     }
   }
 
-  // The density of the gas an inlet brings: at its temperature (the zone's initial one
-  // without energy) and the operating pressure, with its composition where the zone carries
-  // species; a constant fluid's density otherwise.
-  double inlet_density(const BoundarySetting& b) const {
+  // The density of the gas inlet patch k brings: at its temperature now (the zone's initial
+  // one before a temperature_start, or without energy) and the operating pressure, with its
+  // composition where the zone carries species; a constant fluid's density otherwise.
+  double inlet_density(int k, const BoundarySetting& b) const {
     if (!variable_density_) return flow_->settings().density;
-    const double T = energy_on_ && b.temperature ? *b.temperature : T0_;
+    double T = T0_;
+    if (energy_on_) {
+      const auto& tv = dynamic_cast<const fluid::FixedValue<double>&>(T_->bc(k)).values();
+      if (!tv.empty()) T = tv.front();
+    }
     if (mixture_) {
       std::vector<double> x = mixture_->mole_fractions();
       if (!b.composition.empty())
-        for (std::size_t k = 0; k < species_.size(); ++k)
-          x[k] = b.composition.count(species_[k]) ? b.composition.at(species_[k]) : 0.0;
+        for (std::size_t s = 0; s < species_.size(); ++s)
+          x[s] = b.composition.count(species_[s]) ? b.composition.at(species_[s]) : 0.0;
       return p_op_ * mixture_->molar_mass(x) / (thermo::kGasConstant * T);
     }
     return model_->properties(T, p_op_).density;
   }
 
-  // The scheduled inlets' velocities at time t (the end of the step being solved).
+  // The inlets' velocities (scheduled ones at time t, the end of the step being solved) and
+  // the density of what they bring.
   void set_inlet_velocities(double t) {
     bool changed = false;
     const auto& patches = mesh_->patches();
     for (std::size_t k = 0; k < patches.size(); ++k) {
       const BoundarySetting& b = boundaries_.at(patches[k].name);
-      if (!b.schedule) continue;
-      set_inlet_velocity(static_cast<int>(k), b, (*b.schedule)(t));
+      if (b.kind != BoundaryKind::Inlet) continue;
+      set_inlet_velocity(static_cast<int>(k), b, b.schedule ? (*b.schedule)(t) : 1.0);
       changed = true;
     }
     if (changed) U_->correct_boundary();
