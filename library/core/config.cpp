@@ -311,13 +311,22 @@ void Config::set(const std::string& assignment) {
   // map; anything else is the scalar as written.
   YAML::Node value(text);
   const auto first = text.find_first_not_of(" \t");
-  if (first != std::string::npos && (text[first] == '[' || text[first] == '{')) {
+  const bool flow = first != std::string::npos && (text[first] == '[' || text[first] == '{');
+  if (flow) {
     try {
       value = YAML::Load(text);
     } catch (const YAML::Exception& e) {
       throw InputError(here, "the value '" + text + "' is not a valid YAML list or map: " + e.msg);
     }
   }
+  // A scalar is assigned into the node that is there, which keeps its place in the file
+  // for the messages about it; a list or a map replaces it.
+  auto assign = [&](YAML::Node target) {
+    if (flow)
+      target = value;
+    else
+      target = text;
+  };
   std::vector<std::string> parts;
   std::stringstream ss(path);
   for (std::string part; std::getline(ss, part, '.');) parts.push_back(part);
@@ -335,7 +344,7 @@ void Config::set(const std::string& assignment) {
       }
       if (idx >= cur.size()) throw InputError(here, "'" + walked + "' has no element " + key);
       if (last) {
-        cur[idx] = value;
+        assign(cur[idx]);
         return;
       }
       cur.reset(cur[idx]);
@@ -345,7 +354,11 @@ void Config::set(const std::string& assignment) {
           throw InputError(here, "'" + child_path(walked, key) + "' is " +
                                      (cur[key].IsSequence() ? "a list: give one as [a, b, ...]" : "a map: give one as {key: value, ...}"));
         if (!cur[key] && created_) (*created_)[child_path(path_, child_path(walked, key))] = assignment;
-        cur[key] = value;
+        if (flow && cur[key]) {
+          cur[key] = value;  // (YAML::Node's assignment of a node replaces the map's entry)
+        } else {
+          assign(cur[key]);
+        }
         return;
       }
       if (!cur[key]) {
