@@ -26,7 +26,7 @@ def main():
         out.write(f"# analytic: the weight of {N} glass spheres of {D*1e3:g} mm ({RHO_P:g} kg/m3) less their buoyancy in air "
                   f"({RHO_F:g} kg/m3) over the {AREA*1e6:g} mm2 cross-section; written by make_reference.py\n")
         out.write("U_inlet [m/s],pressure_drop [Pa]\n")
-        for u in (0.0, 1.8):  # the velocities the run covers
+        for u in (0.0, 2.0):  # beyond the velocities the run covers, 0 ... 1.8 m/s
             out.write(f"{u:g},{w:.6g}\n")
     with open("data/minimum_fluidisation.csv", "w") as out:
         out.write(f"# correlation: Wen & Yu, AIChE J. 12 (1966) 610-612: Re_mf = sqrt(33.7^2 + 0.0408 Ar) - 33.7, "
