@@ -21,6 +21,7 @@
 #include "io/pvd_series.hpp"
 #include "fluid/openfoam_tools.hpp"
 #include "support/checkpoint_state.hpp"
+#include "support/probe_table.hpp"
 #include "support/xdem_run.hpp"
 
 #include "support/vtk_read.hpp"
@@ -30,6 +31,7 @@ namespace fs = std::filesystem;
 namespace {
 
 using xdem::testing::read_file;
+using xdem::testing::replaced;
 using xdem::testing::run_xdem;
 
 fs::path scratch(const std::string& name) { return xdem::testing::scratch("xdem_zone", name); }
@@ -40,21 +42,17 @@ fs::path write_flowsheet(const std::string& name, const std::string& text) {
   return p;
 }
 
-// The last value of a column of probes.csv.
+// Every value of a column of probes.csv, row by row; the last one.
+std::vector<double> probe_column(const fs::path& csv, const std::string& column) {
+  const auto table = xdem::testing::read_probe_table(csv);
+  const auto it = table.find(column);
+  if (it == table.end()) FAIL("no probe column " << column);
+  return it->second;
+}
 double last_probe(const fs::path& csv, const std::string& column) {
-  std::istringstream in(read_file(csv));
-  std::string header, line, last;
-  std::getline(in, header);
-  while (std::getline(in, line))
-    if (!line.empty()) last = line;
-  std::vector<std::string> names, values;
-  std::string cell;
-  for (std::istringstream h(header); std::getline(h, cell, ',');) names.push_back(cell);
-  for (std::istringstream v(last); std::getline(v, cell, ',');) values.push_back(cell);
-  for (std::size_t i = 0; i < names.size(); ++i)
-    if (names[i].rfind(column + " ", 0) == 0) return std::stod(values.at(i));
-  FAIL("no probe column " << column);
-  return 0.0;
+  const auto values = probe_column(csv, column);
+  REQUIRE(!values.empty());
+  return values.back();
 }
 
 const std::string kDuct = R"(flowsheet: porous_duct
@@ -122,35 +120,6 @@ outputs:
   - {type: checkpoint, every: 0.02 s}
 )";
 
-// Replaces the first `from` in `text` by `to`; the test fails if there is none.
-void replace_once(std::string& text, const std::string& from, const std::string& to) {
-  const auto at = text.find(from);
-  REQUIRE(at != std::string::npos);
-  text.replace(at, from.size(), to);
-}
-
-// Every value of a column of probes.csv, row by row.
-std::vector<double> probe_column(const fs::path& csv, const std::string& column) {
-  std::istringstream in(read_file(csv));
-  std::string header, line, cell;
-  std::getline(in, header);
-  std::size_t at = 0;
-  bool found = false;
-  for (std::istringstream h(header); std::getline(h, cell, ','); ++at)
-    if (cell.rfind(column + " ", 0) == 0) {
-      found = true;
-      break;
-    }
-  if (!found) FAIL("no probe column " << column);
-  std::vector<double> values;
-  while (std::getline(in, line)) {
-    if (line.empty()) continue;
-    std::istringstream v(line);
-    for (std::size_t i = 0; i <= at; ++i) std::getline(v, cell, ',');
-    values.push_back(std::stod(cell));
-  }
-  return values;
-}
 
 }  // namespace
 
@@ -192,7 +161,7 @@ TEST_CASE("cfd/porous_zone: a scheduled inlet and the averages over a cell zone"
   // the cell-centred velocity that it acts on wiggles (+43 % in the last clear cell, +0.15 %
   // two cells in, 4e-5 four cells in; the fluxes are exact throughout).
   std::string text = kDuct;
-  auto replace = [&](const std::string& from, const std::string& to) { replace_once(text, from, to); };
+  auto replace = [&](const std::string& from, const std::string& to) { text = replaced(text, from, to); };
   replace("time: {end: 1 s, coupling: 1 s}", "time: {end: 2 s, coupling: 0.5 s}");
   replace("cells: [60, 10, 10]", "cells: [60, 1, 1]");
   replace("zones: {block: {min: [0.1 m, 0, 0], max: [0.2 m, 0.05 m, 0.05 m]}}",
@@ -329,7 +298,7 @@ TEST_CASE("cfd/porous_zone: a mass-flux inlet brings its mass flow whatever the 
   // G over the density of air at 600 K (about 0.59 kg/m3 at 1 atm, the zone's own gas
   // averaged over the duct once the hot gas fills it), about 0.51 m/s.
   std::string text = kDuct;
-  auto replace = [&](const std::string& from, const std::string& to) { replace_once(text, from, to); };
+  auto replace = [&](const std::string& from, const std::string& to) { text = replaced(text, from, to); };
   replace("time: {end: 1 s, coupling: 1 s}", "time: {end: 2 s, coupling: 0.5 s}");
   replace("cells: [60, 10, 10]", "cells: [30, 1, 1]");
   replace("zones: {block:", "zones: {all: {min: [0, 0, 0], max: [0.3 m, 0.05 m, 0.05 m]}, block:");
@@ -361,7 +330,7 @@ TEST_CASE("cfd/porous_zone: a mass-flux inlet brings its mass flow whatever the 
   // A velocity inlet brings the gas at its own temperature too: rho(600 K) u, not the
   // density of the 300 K gas the duct started with.
   std::string velocity = text;
-  replace_once(velocity, "mass_flux: 0.3 kg/(m2 s)", "velocity: [0.5 m/s, 0, 0]");
+  velocity = replaced(velocity, "mass_flux: 0.3 kg/(m2 s)", "velocity: [0.5 m/s, 0, 0]");
   const fs::path out_v = scratch("velocity_duct_out");
   const auto rv = run_xdem("run '" + write_flowsheet("velocity_duct", velocity).string() + "' -q -o '" + out_v.string() + "'");
   INFO(rv.output);
@@ -371,12 +340,12 @@ TEST_CASE("cfd/porous_zone: a mass-flux inlet brings its mass flow whatever the 
   CHECK(-m_v == Approx(rho_600 * 0.5 * area).epsilon(1e-3));
   // Not both, and not on an outlet.
   std::string both = text;
-  replace_once(both, "mass_flux: 0.3 kg/(m2 s)", "mass_flux: 0.3 kg/(m2 s), velocity: [0.2 m/s, 0, 0]");
+  both = replaced(both, "mass_flux: 0.3 kg/(m2 s)", "mass_flux: 0.3 kg/(m2 s), velocity: [0.2 m/s, 0, 0]");
   const auto rb = run_xdem("check '" + write_flowsheet("mass_flux_both", both).string() + "'");
   CHECK(rb.status == 2);
   CHECK(rb.output.find("a 'velocity' or a 'mass_flux', not both") != std::string::npos);
   std::string outlet = text;
-  replace_once(outlet, "outlet: {type: outlet}", "outlet: {type: outlet, mass_flux: 1 kg/(m2 s)}");
+  outlet = replaced(outlet, "outlet: {type: outlet}", "outlet: {type: outlet, mass_flux: 1 kg/(m2 s)}");
   const auto ro = run_xdem("check '" + write_flowsheet("mass_flux_outlet", outlet).string() + "'");
   CHECK(ro.status == 2);
   CHECK(ro.output.find("only an inlet takes a 'mass_flux'") != std::string::npos);
@@ -392,7 +361,7 @@ TEST_CASE("cfd/porous_zone: the momentum the gas loses is the momentum the bed g
   // momentum flows are not zero: next to the bed's edges the cell-centred velocities of the
   // collocated coupling wiggle by 1 ... 2 %, and the outlet's carries that out.)
   std::string text = kColumn;
-  auto replace = [&](const std::string& from, const std::string& to) { replace_once(text, from, to); };
+  auto replace = [&](const std::string& from, const std::string& to) { text = replaced(text, from, to); };
   replace("time: {end: 0.04 s, coupling: 0.01 s}", "time: {end: 0.3 s, coupling: 0.01 s}");
   replace("    thermal: {temperature: 300 K, interior: {cells: 4}, heat_transfer: {correlation: gunn, void_fraction: 0.4}}\n",
           "    hold_after: 0 s\n");
@@ -423,8 +392,8 @@ TEST_CASE("cfd/porous_zone: the momentum the gas loses is the momentum the bed g
   double drop[3] = {0.0, 0.0, 0.0};
   for (int run = 0; run < 3; ++run) {
     std::string yaml = text;
-    if (run > 0) replace_once(yaml, "void_fraction/smoothed, width: 3 mm", "void_fraction/centroid");
-    if (run == 2) replace_once(yaml, "drag: {type: drag/beetstra}}", "drag: {type: drag/beetstra}, pressure: fluid_only}");
+    if (run > 0) yaml = replaced(yaml, "void_fraction/smoothed, width: 3 mm", "void_fraction/centroid");
+    if (run == 2) yaml = replaced(yaml, "drag: {type: drag/beetstra}}", "drag: {type: drag/beetstra}, pressure: fluid_only}");
     INFO((run == 0 ? "smoothed, shared" : run == 1 ? "centroid, shared" : "centroid, fluid_only"));
     const fs::path fs_path = write_flowsheet("held_bed", yaml);
     const fs::path out = scratch("held_bed_out");
@@ -482,7 +451,7 @@ TEST_CASE("cfd/porous_zone: bad input is a located error before the run", "[cfd]
 
 TEST_CASE("cfd/porous_zone: a bed held in place under an inlet that turns hot later", "[cfd][cli][hold]") {
   std::string text = kColumn;
-  auto replace = [&](const std::string& from, const std::string& to) { replace_once(text, from, to); };
+  auto replace = [&](const std::string& from, const std::string& to) { text = replaced(text, from, to); };
   replace("time: {end: 0.04 s, coupling: 0.01 s}", "time: {end: 0.05 s, coupling: 0.01 s}");
   replace("    thermal: {temperature: 300 K,", "    hold_after: 0.02 s\n    thermal: {temperature: 300 K,");
   replace("temperature: 500 K}", "temperature: 500 K, temperature_start: 0.02 s}");

@@ -29,6 +29,7 @@ namespace {
 
 using xdem::testing::read_file;
 using xdem::testing::read_probe_table;
+using xdem::testing::replaced;
 using xdem::testing::run_xdem;
 
 fs::path scratch(const std::string& name) { return xdem::testing::scratch("xdem_zone_species", name); }
@@ -37,12 +38,6 @@ fs::path write_flowsheet(const std::string& name, const std::string& text) {
   const fs::path p = scratch(name + ".yaml");
   std::ofstream(p) << text;
   return p;
-}
-
-std::string replaced(std::string text, const std::string& from, const std::string& to) {
-  const auto at = text.find(from);
-  REQUIRE(at != std::string::npos);
-  return text.replace(at, from.size(), to);
 }
 
 // Plug flow (slip walls) of dry air entering a duct that holds humid air, through a Darcy

@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 
 namespace xdem::testing {
@@ -33,6 +34,14 @@ inline std::string read_file(const fs::path& p) {
   std::stringstream ss;
   ss << in.rdbuf();
   return ss.str();
+}
+
+// `text` with its first `from` replaced by `to` (a flowsheet edited for one test); throws
+// std::invalid_argument, failing the test, if `from` is not there.
+inline std::string replaced(std::string text, const std::string& from, const std::string& to) {
+  const auto at = text.find(from);
+  if (at == std::string::npos) throw std::invalid_argument("the text has no '" + from + "' to replace");
+  return text.replace(at, from.size(), to);
 }
 
 // Runs `command` through the shell, stdout and stderr captured together.
