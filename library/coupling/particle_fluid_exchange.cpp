@@ -14,13 +14,26 @@ ParticleFluidExchange::ParticleFluidExchange(const fluid::Mesh& mesh, std::uniqu
   if (!void_fraction_ || !drag_) throw std::invalid_argument("ParticleFluidExchange: a void-fraction scheme and a drag law");
 }
 
+bool ParticleFluidExchange::weighed(std::span<const Vec3> positions, std::span<const double> radii) const {
+  return !positions_.empty() &&
+         std::equal(positions.begin(), positions.end(), positions_.begin(), positions_.end(),
+                    [](const Vec3& a, const Vec3& b) { return a.x == b.x && a.y == b.y && a.z == b.z; }) &&
+         std::equal(radii.begin(), radii.end(), radii_.begin(), radii_.end());
+}
+
+long ParticleFluidExchange::weigh(std::span<const Vec3> positions, std::span<const double> radii,
+                                  ParticleCellWeights& out) const {
+  if (weighed(positions, radii)) {
+    out = weights_;
+    return outside_;
+  }
+  return void_fraction_->weigh(locator_, positions, radii, out);
+}
+
 long ParticleFluidExchange::locate(std::span<const Vec3> positions, std::span<const double> radii) {
   // Particles that have not moved since the last call (a bed held in place) keep their
   // weights: weighing is the costly stage, and it would give the same bits.
-  if (std::equal(positions.begin(), positions.end(), positions_.begin(), positions_.end(),
-                 [](const Vec3& a, const Vec3& b) { return a.x == b.x && a.y == b.y && a.z == b.z; }) &&
-      std::equal(radii.begin(), radii.end(), radii_.begin(), radii_.end()) && !positions_.empty())
-    return outside_;
+  if (weighed(positions, radii)) return outside_;
   const long outside = void_fraction_->weigh(locator_, positions, radii, weights_);
   outside_ = outside;
   positions_.assign(positions.begin(), positions.end());

@@ -63,6 +63,10 @@ class ParticleFluidExchange {
   // as they are when the particles have not moved since the last call).
   long locate(std::span<const Vec3> positions, std::span<const double> radii);
   const ParticleCellWeights& weights() const { return weights_; }
+  // The weights of other spheres with the same scheme (the surroundings particles see
+  // between exchanges, where they have moved on), into `out`; returns the index of the
+  // first one outside every cell, or -1. The spheres of the last locate() get its weights.
+  long weigh(std::span<const Vec3> positions, std::span<const double> radii, ParticleCellWeights& out) const;
   const std::vector<double>& porosity() const { return porosity_; }      // per cell
   const std::vector<double>& solid_volume() const { return solid_volume_; }  // m3 per cell
 
@@ -95,6 +99,8 @@ class ParticleFluidExchange {
   std::vector<double> radii_, porosity_, solid_volume_;
   std::vector<Vec3> positions_;  // of the last weighing
   long outside_ = -1;
+  // Whether these are the spheres of the last locate(), bit for bit.
+  bool weighed(std::span<const Vec3> positions, std::span<const double> radii) const;
 };
 
 }  // namespace xdem::coupling

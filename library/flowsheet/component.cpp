@@ -14,8 +14,8 @@ const char* to_string(PortKind kind) {
   return "?";
 }
 
-void SurroundingsData::sample(std::span<const Position> positions, std::span<FluidSample> out,
-                              std::span<double> mole_fractions) const {
+void SurroundingsData::sample(std::span<const Position> positions, std::span<const double>,
+                              std::span<FluidSample> out, std::span<double> mole_fractions) const {
   for (std::size_t i = 0; i < positions.size(); ++i) out[i] = at(positions[i]);
   if (mole_fractions.empty()) return;
   const auto x = composition();

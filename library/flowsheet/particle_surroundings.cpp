@@ -44,7 +44,7 @@ void sample_surroundings(const SurroundingsData& surroundings, std::span<const P
   samples.resize(n);
   env.species = surroundings.species();
   env.mole_fraction.resize(n * env.species.size());
-  surroundings.sample(positions, samples, env.mole_fraction);
+  surroundings.sample(positions, radii, samples, env.mole_fraction);
   env.fluid = &surroundings.fluid();
   for (std::size_t p = 0; p < n; ++p) {
     const FluidSample& f = samples[p];

@@ -35,9 +35,10 @@ struct HeatTransferModel {
   static HeatTransferModel parse(const Parameters& p);
 };
 
-// Fills env (resized to the particles) from one batched sample at `positions`;
-// `velocities` (empty: at rest) give the relative speed, `radii` the diameter of the
-// correlation, `surface_temperature` Whitaker's viscosity ratio. `samples` is scratch.
+// Fills env (resized to the particles) from one batched sample of the spheres at
+// `positions` with `radii` (the diameter of the correlation, and the sphere a fluid of
+// cells averages over); `velocities` (empty: at rest) give the relative speed,
+// `surface_temperature` Whitaker's viscosity ratio. `samples` is scratch.
 void sample_surroundings(const SurroundingsData& surroundings, std::span<const Position> positions,
                          std::span<const std::array<double, 3>> velocities, std::span<const double> radii,
                          std::span<const double> surface_temperature, const HeatTransferModel& model,

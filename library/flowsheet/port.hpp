@@ -80,12 +80,14 @@ using Position = std::array<double, 3>;
 struct SurroundingsData : PortData {
   PortKind kind() const override { return PortKind::Surroundings; }
   virtual FluidSample at(const Position& position) const = 0;
-  // The state at many positions in one call: out[i] at positions[i]; with species(), the
-  // mole fractions around position i at mole_fractions[i * species().size() + s] (when
-  // mole_fractions is not empty). The default asks at() and the composition() of the
-  // whole fluid.
-  virtual void sample(std::span<const Position> positions, std::span<FluidSample> out,
-                      std::span<double> mole_fractions = {}) const;
+  // The state around many particles in one call: out[i] around the sphere of radius
+  // radii[i] at positions[i] (radii empty: at the points); with species(), the mole
+  // fractions around it at mole_fractions[i * species().size() + s] (when mole_fractions
+  // is not empty). A fluid of cells averages them over the sphere with the weights it
+  // deposits the particle's sources with. The default asks at() at the centres and the
+  // composition() of the whole fluid.
+  virtual void sample(std::span<const Position> positions, std::span<const double> radii,
+                      std::span<FluidSample> out, std::span<double> mole_fractions = {}) const;
   // The gas species whose mole fractions sample() gives (empty for a liquid), and the
   // composition of a fluid the same everywhere.
   virtual const std::vector<std::string>& species() const;
@@ -121,6 +123,12 @@ struct ParticlesData : PortData {
   // N per particle (same order), held until the next exchange: the receiver writes it,
   // the owner applies it. Shared so that the owner sees what the receiver wrote.
   std::shared_ptr<std::vector<std::array<double, 3>>> external_force;
+  // J per particle (same order) into each particle, written by a receiver that took the
+  // particles' heat implicitly at its own temperature: the difference between the heat it
+  // booked and the heat the particles computed, over the interval after this exchange,
+  // which the owner adds to the particles over the following one (not as a source: the
+  // receiver has booked it), so that the exchange conserves energy. Null: none wanted.
+  std::shared_ptr<std::vector<double>> external_heat;
 };
 
 // `stream` port: a 0D gas flow between reactors, inlets and outlets, extensive in its

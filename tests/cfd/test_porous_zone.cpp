@@ -456,7 +456,8 @@ TEST_CASE("cfd/porous_zone: a bed held in place under an inlet that turns hot la
   replace("    thermal: {temperature: 300 K,", "    hold_after: 0.02 s\n    thermal: {temperature: 300 K,");
   replace("temperature: 500 K}", "temperature: 500 K, temperature_start: 0.02 s}");
   replace("  - {type: probe, quantities: [gas.pressure_drop,",
-          "  - {type: probe, every: 0.01 s, quantities: [gas.T_inlet, bed.mean_height, bed.kinetic_energy, gas.pressure_drop,");
+          "  - {type: probe, every: 0.01 s, quantities: [gas.T_inlet, bed.mean_height, bed.kinetic_energy, gas.heat_returned, "
+          "bed.heat_from_fluid, gas.pressure_drop,");
   replace("  - {type: checkpoint, every: 0.02 s}", "  - {type: checkpoint, every: 0.03 s}");
   const fs::path fs_path = write_flowsheet("held", text);
   const fs::path a = scratch("held_a"), b = scratch("held_b");
@@ -483,7 +484,20 @@ TEST_CASE("cfd/porous_zone: a bed held in place under an inlet that turns hot la
     }
   }
   CHECK(height[1] != height[2]);  // they fell before
-  CHECK(heat.back() < 0.0);       // and the hot gas heats them once it comes
+  // The hot gas heats them once it comes, and the exchange conserves energy: at each
+  // exchange the gas has booked the particles' heat of the intervals before the last
+  // (received minus its last step dQ) and the linearised part at its own temperature, which
+  // it hands back to the particles; they have taken all of it but the last interval's
+  // (dR): into_gas + from_fluid + dQ + dR = 0.
+  const auto into_gas = probe_column(csv, "gas.heat_into_gas"), returned = probe_column(csv, "gas.heat_returned");
+  const auto from_fluid = probe_column(csv, "bed.heat_from_fluid");
+  CHECK(into_gas.back() < 0.0);
+  CHECK(from_fluid.back() > 0.0);
+  for (std::size_t k = 1; k < time.size(); ++k) {
+    INFO("t = " << time[k] << " s: gas took " << into_gas[k] << " J, particles " << from_fluid[k] << " J");
+    const double dQ = heat[k] - heat[k - 1], dR = returned[k] - returned[k - 1];
+    CHECK(std::abs(into_gas[k] + from_fluid[k] + dQ + dR) <= 1e-12 * std::abs(into_gas.back()));
+  }
   // A held bed restarts bit for bit.
   const auto rb = run_xdem("run '" + fs_path.string() + "' -q -o '" + b.string() + "' --restart '" +
                            (a / "checkpoint_0.03s.h5").string() + "'");

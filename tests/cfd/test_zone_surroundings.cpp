@@ -1,11 +1,13 @@
 // cfd/porous_zone's surroundings with species, in process: dry air entering a duct of humid
 // air (transient, the front a third of the way along); the particles' batched sample gives
 // the species of the zone and, at each position, the mole fractions of the cell there: dry
-// behind the front, the initial humid gas ahead of it, summing to 1 everywhere.
+// behind the front, the initial humid gas ahead of it, summing to 1 everywhere; a sphere
+// across two cells sees them with the zone's void-fraction weights.
 #include <catch2/catch.hpp>
 
 #include <unistd.h>
 
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <vector>
@@ -58,7 +60,7 @@ components:
   const std::vector<Position> at{{0.02, 0.025, 0.025}, {0.28, 0.025, 0.025}};
   std::vector<FluidSample> samples(at.size());
   std::vector<double> x(at.size() * 3);
-  data->sample(at, samples, x);
+  data->sample(at, {}, samples, x);
   INFO("x_H2O " << x[0] << " near the inlet, " << x[3] << " near the outlet; x_O2 " << x[2] << ", " << x[5]);
   CHECK(x[0] < 1e-4);  // the inlet's dry air (measured 3.7e-6: the front smeared by diffusion and the scheme)
   CHECK(x[2] == Approx(0.21).epsilon(1e-5));
@@ -71,4 +73,29 @@ components:
   CHECK(mean[0] == Approx(0.05).epsilon(1e-12));
   // The humid cell's density is the ideal gas's of its own composition (lighter).
   CHECK(samples[1].density < samples[0].density);
+
+  // A particle sees the cells its sphere overlaps, with the weights of the zone's void
+  // fraction (void_fraction/divided): a sphere of 4 mm radius inside one 10 mm cell sees
+  // that cell exactly, one centred on the face between the cells either side of the front
+  // (x = 0.10 m: cells 9 and 10) sees their mean, to the resolution of the divided
+  // scheme's pieces.
+  const std::vector<Position> cell9{{0.095, 0.025, 0.025}}, cell10{{0.105, 0.025, 0.025}}, face{{0.10, 0.025, 0.025}};
+  const std::vector<double> radius{0.004};
+  std::vector<FluidSample> a(1), b(1), mid(1), inside(1);
+  std::vector<double> xa(3), xb(3), xmid(3), xinside(3);
+  data->sample(cell9, {}, a, xa);
+  data->sample(cell10, {}, b, xb);
+  data->sample(face, radius, mid, xmid);
+  data->sample(cell9, radius, inside, xinside);
+  INFO("x_H2O cell 9 " << xa[0] << ", cell 10 " << xb[0] << ", sphere on their face " << xmid[0]);
+  REQUIRE(std::abs(xb[0] - xa[0]) > 1e-4);  // the front lies there: the cells differ
+  // One piece of the 60 (3 shells x 20 directions) is the scheme's resolution: the pieces
+  // on the face plane go to one side (measured: 31/60 and 29/60).
+  const double piece = 1.0 / 60.0 + 1e-9;
+  CHECK(std::abs(xmid[0] - 0.5 * (xa[0] + xb[0])) <= piece * std::abs(xb[0] - xa[0]));
+  CHECK(std::abs(mid[0].density - 0.5 * (a[0].density + b[0].density)) <= piece * std::abs(b[0].density - a[0].density));
+  CHECK(xmid[0] + xmid[1] + xmid[2] == Approx(1.0).epsilon(1e-12));
+  for (int k = 0; k < 3; ++k) CHECK(xinside[k] == Approx(xa[k]).epsilon(1e-12));
+  CHECK(inside[0].density == Approx(a[0].density).epsilon(1e-12));
+  CHECK(inside[0].porosity == Approx(1.0).epsilon(1e-12));
 }

@@ -119,7 +119,7 @@ connections:
   CHECK(std::abs(received + fs.component("single").probe("heat_in")) <= 1e-12 * std::abs(received));
 }
 
-TEST_CASE("bed particles port: forces written into the slot act from the next exchange on", "[coupling][bed]") {
+TEST_CASE("bed particles port: forces written into the slot act over the interval after their exchange", "[coupling][bed]") {
   auto r = run("levitate", std::string(R"(flowsheet: levitate
 time: {end: 0.1 s, coupling: 0.01 s}
 components:
@@ -134,10 +134,12 @@ connections:
   - {from: bed.particles, to: lift.particles}
 )"));
   const auto& bed = r->flowsheet.component("bed");
-  // free fall over the first coupling interval, then no net force: v = -g * 0.01 s
-  CHECK(bed.probe("particle0_vz") == Approx(-kGravity * 0.01).epsilon(1e-9));
-  // z = -g t1^2 / 2 - g t1 (t - t1), t1 = 0.01 s, t = 0.1 s
-  CHECK(bed.probe("particle0_z") == Approx(-kGravity * (0.5 * 0.01 * 0.01 + 0.01 * 0.09)).epsilon(1e-6));
+  // The levitator writes each particle's weight, upwards, at every exchange from t = 0 on,
+  // and the bed applies it over the interval that follows: no net force at any time (the
+  // particles would fall 49 mm in 0.1 s, and reach 0.1 m/s after one interval, were the
+  // force an interval late). Round-off of the two half kicks: 1e-15 m/s.
+  CHECK(std::abs(bed.probe("particle0_vz")) < 1e-12);
+  CHECK(std::abs(bed.probe("particle0_z")) < 1e-12);
   CHECK(static_cast<const Levitator&>(r->flowsheet.component("lift")).received_ == 11);  // t = 0, 0.01, ..., 0.1 s
 }
 

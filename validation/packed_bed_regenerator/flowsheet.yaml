@@ -30,7 +30,7 @@ components:
     packing_region: {min: [0, 0, 0], max: [20 mm, 20 mm, 18 mm]}
     hold_after: 0.45 s
     thermal: {temperature: 300 K, conduction: false, interior: {cells: 3},
-              heat_transfer: {correlation: gunn, void_fraction: 0.4362}}
+              heat_transfer: {correlation: gunn, void_fraction: 0.4342}}
   gas_small:
     type: cfd/porous_zone
     mesh: {box: {max: [20 mm, 20 mm, 60 mm], cells: [1, 1, 120], names: {zmin: inlet, zmax: outlet}}}
@@ -62,7 +62,7 @@ components:
     packing_region: {min: [0, 0, 0], max: [36 mm, 36 mm, 100 mm]}
     hold_after: 0.45 s
     thermal: {temperature: 300 K, conduction: false, interior: {cells: 3},
-              heat_transfer: {correlation: gunn, void_fraction: 0.4463}}
+              heat_transfer: {correlation: gunn, void_fraction: 0.4442}}
   gas_large_lumped:
     type: cfd/porous_zone
     mesh: {box: {max: [36 mm, 36 mm, 320 mm], cells: [1, 1, 160], names: {zmin: inlet, zmax: outlet}}}
@@ -94,7 +94,7 @@ components:
     packing_region: {min: [0, 0, 0], max: [36 mm, 36 mm, 100 mm]}
     hold_after: 0.45 s
     thermal: {temperature: 300 K, conduction: false, interior: {cells: 10},
-              heat_transfer: {correlation: gunn, void_fraction: 0.4463}}
+              heat_transfer: {correlation: gunn, void_fraction: 0.4442}}
   gas_large_resolved:
     type: cfd/porous_zone
     mesh: {box: {max: [36 mm, 36 mm, 320 mm], cells: [1, 1, 160], names: {zmin: inlet, zmax: outlet}}}

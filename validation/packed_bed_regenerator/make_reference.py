@@ -52,9 +52,9 @@ STEP = 2.0                         # s between reference points
 # density, heat capacity, conductivity, and the porosity the probe measured (used in Gunn's
 # correlation: the flowsheet's heat_transfer.void_fraction is this value).
 BEDS = {
-    "small": dict(N=1200, d=2e-3, side=20e-3, H=60e-3, rho=3900.0, cp=880.0, k=30.0, eps=0.4353),
-    "large_lumped": dict(N=700, d=6e-3, side=36e-3, H=320e-3, rho=2000.0, cp=700.0, k=100.0, eps=0.4446),
-    "large_resolved": dict(N=700, d=6e-3, side=36e-3, H=320e-3, rho=2000.0, cp=700.0, k=0.3, eps=0.4446),
+    "small": dict(N=1200, d=2e-3, side=20e-3, H=60e-3, rho=3900.0, cp=880.0, k=30.0, eps=0.4342),
+    "large_lumped": dict(N=700, d=6e-3, side=36e-3, H=320e-3, rho=2000.0, cp=700.0, k=100.0, eps=0.4442),
+    "large_resolved": dict(N=700, d=6e-3, side=36e-3, H=320e-3, rho=2000.0, cp=700.0, k=0.3, eps=0.4442),
 }
 
 

@@ -162,11 +162,15 @@ std::shared_ptr<Schema> coupling_schema() {
   return s;
 }
 
-// The fluid state at the exchange, cell by cell, for the particles' surroundings.
+// The fluid state at the exchange, cell by cell, for the particles' surroundings: a
+// particle sees the mean of the cells its sphere overlaps, with the weights of the zone's
+// void-fraction scheme (those the zone deposits the particle's heat and mass with and
+// takes its drag with), so that what a particle exchanges with the fluid is computed
+// from the fluid it is exchanged with. A point (no radius) sees the cell holding it.
 struct ZoneSurroundings final : SurroundingsData {
   std::string component;
   double time = 0.0;
-  const coupling::CellLocator* locator = nullptr;
+  const coupling::ParticleFluidExchange* exchange = nullptr;
   std::vector<FluidSample> cells;
   std::shared_ptr<const thermo::Fluid> model;
   std::vector<std::string> gas_species;  // the zone's species (none for a zone without)
@@ -174,25 +178,58 @@ struct ZoneSurroundings final : SurroundingsData {
   std::vector<double> mean_composition;  // of the fluid as given (composition())
 
   FluidSample at(const Position& x) const override { return cells[cell_of(x)]; }
-  void sample(std::span<const Position> positions, std::span<FluidSample> out,
+  void sample(std::span<const Position> positions, std::span<const double> radii, std::span<FluidSample> out,
               std::span<double> x) const override {
     const std::size_t S = gas_species.size();
+    if (radii.empty()) {
+      for (std::size_t i = 0; i < positions.size(); ++i) {
+        const std::size_t c = cell_of(positions[i]);
+        out[i] = cells[c];
+        if (!x.empty())
+          for (std::size_t k = 0; k < S; ++k) x[i * S + k] = mole_fractions[c * S + k];
+      }
+      return;
+    }
+    std::vector<Vec3> centres(positions.size());
+    for (std::size_t i = 0; i < positions.size(); ++i) centres[i] = Vec3{positions[i][0], positions[i][1], positions[i][2]};
+    coupling::ParticleCellWeights w;
+    const long outside = exchange->weigh(centres, radii, w);
+    if (outside >= 0) outside_error(positions[static_cast<std::size_t>(outside)]);
     for (std::size_t i = 0; i < positions.size(); ++i) {
-      const std::size_t c = cell_of(positions[i]);
-      out[i] = cells[c];
+      FluidSample f;
+      f.velocity = {0.0, 0.0, 0.0};
+      f.porosity = 0.0;
       if (!x.empty())
-        for (std::size_t k = 0; k < S; ++k) x[i * S + k] = mole_fractions[c * S + k];
+        for (std::size_t k = 0; k < S; ++k) x[i * S + k] = 0.0;
+      for (long j = w.offsets[i]; j < w.offsets[i + 1]; ++j) {
+        const std::size_t c = static_cast<std::size_t>(w.cells[j]);
+        const double a = w.weights[j];
+        const FluidSample& g = cells[c];
+        f.temperature += a * g.temperature;
+        f.pressure += a * g.pressure;
+        for (int k = 0; k < 3; ++k) f.velocity[k] += a * g.velocity[k];
+        f.density += a * g.density;
+        f.cp += a * g.cp;
+        f.viscosity += a * g.viscosity;
+        f.conductivity += a * g.conductivity;
+        f.radiation_temperature += a * g.radiation_temperature;
+        f.porosity += a * g.porosity;
+        if (!x.empty())
+          for (std::size_t k = 0; k < S; ++k) x[i * S + k] += a * mole_fractions[c * S + k];
+      }
+      out[i] = f;
     }
   }
   std::size_t cell_of(const Position& x) const {
-    const long c = locator->find(Vec3{x[0], x[1], x[2]});
-    if (c < 0) {
-      std::ostringstream where;
-      where << "(" << x[0] << ", " << x[1] << ", " << x[2] << ") m";
-      throw SimulationError(component, "surroundings", where.str(), time,
-                            "a particle asked for the fluid state outside every cell of the zone's mesh");
-    }
+    const long c = exchange->locator().find(Vec3{x[0], x[1], x[2]});
+    if (c < 0) outside_error(x);
     return static_cast<std::size_t>(c);
+  }
+  [[noreturn]] void outside_error(const Position& x) const {
+    std::ostringstream where;
+    where << "(" << x[0] << ", " << x[1] << ", " << x[2] << ") m";
+    throw SimulationError(component, "surroundings", where.str(), time,
+                          "a particle asked for the fluid state outside every cell of the zone's mesh");
   }
   const std::vector<std::string>& species() const override { return gas_species; }
   std::vector<double> composition() const override { return mean_composition; }
@@ -446,7 +483,7 @@ class PorousZone final : public Component {
     auto s = std::make_shared<ZoneSurroundings>();
     s->component = name();
     s->time = time_;
-    s->locator = &exchange_->locator();
+    s->exchange = exchange_.get();
     s->model = model_;
     const long nc = mesh_->n_cells();
     s->cells.resize(nc);
@@ -499,6 +536,7 @@ class PorousZone final : public Component {
         throw SimulationError(name(), "particle position", where.str(), time_, "outside every cell of the zone's mesh");
       }
       coupled_ = true;
+      heat_slot_ = d.external_heat;
       apply_porosity();
       // The forces of the fluid on the particles, held by the bed until the next exchange.
       std::vector<Vec3> force(positions_.size());
@@ -540,6 +578,7 @@ class PorousZone final : public Component {
       if (implicit) {
         coupling::deposit(w, s.conductance, pending_conductance_);
         coupling::deposit(w, GT, pending_gt_);
+        set_heat_shares(w, s.conductance);
       }
       heat_received_ += s.total_heat();
       const double m = s.total_mass();
@@ -611,6 +650,7 @@ class PorousZone final : public Component {
         switch_inlet_temperatures(t + interval, interval);
         set_energy_coefficients();
         energy_->solve_steady(flow_->mass_flux());
+        book_linearised_heat(interval);
       }
       solve_species(0.0);
       tally_boundary_flows(interval);
@@ -629,6 +669,7 @@ class PorousZone final : public Component {
           switch_inlet_temperatures(t + static_cast<double>(k + 1) * dt, dt);
           set_energy_coefficients();
           energy_->advance(flow_->mass_flux(), dt);
+          book_linearised_heat(dt);
         }
         solve_species(dt);
         tally_boundary_flows(dt);
@@ -637,18 +678,15 @@ class PorousZone final : public Component {
       }
     }
     if (energy_) {
-      // What the gas took from the particles' sources over the interval, at the solved T.
-      const auto& src = energy_->source();
-      const auto& sp = energy_->source_coefficient();
-      for (long c = 0; c < mesh_->n_cells(); ++c)
-        heat_into_gas_ += (src[c] + sp[c] * T_->cells()[c]) * mesh_->cell_volumes()[c] * interval;
+      // What the gas took from the particles' sources over the interval: the heat they
+      // gave and the linearised part at the gas's temperature of each step, which goes
+      // back to the particles.
+      heat_into_gas_ += sum(pending_heat_) + sum(linearised_heat_);
+      return_linearised_heat();
       // The released gas's own enthalpy at the gas's temperature, which the temperature
-      // equation takes out (it stays with the mass): the heat as the particles booked it.
-      for (std::size_t c = 0; c < enthalpy_b_.size(); ++c) {
-        const double h = enthalpy_b_[c] + enthalpy_a_[c] * (T_->cells()[c] - enthalpy_T_[c]);
-        heat_into_gas_ += h;
-        released_enthalpy_ += h;
-      }
+      // equation takes out (it stays with the mass).
+      for (std::size_t c = 0; c < enthalpy_b_.size(); ++c)
+        released_enthalpy_ += enthalpy_b_[c] + enthalpy_a_[c] * (T_->cells()[c] - enthalpy_T_[c]);
     }
     if (mixture_) {
       for (auto& m : pending_mass_) std::fill(m.begin(), m.end(), 0.0);
@@ -732,6 +770,7 @@ class PorousZone final : public Component {
         if (z.name == q.substr(pre.size())) return zone_average(z, pre.substr(0, pre.size() - 1));
     }
     if (q == "heat_into_gas") return heat_into_gas_;
+    if (q == "heat_returned") return heat_returned_;
     if (q == "heat_deposited") return heat_deposited_;
     if (mixture_)
       if (const auto v = species_probe(q)) return *v;
@@ -849,6 +888,10 @@ class PorousZone final : public Component {
     out.write(group + "/pending_heat", pending_heat_);
     out.write(group + "/pending_conductance", pending_conductance_);
     out.write(group + "/pending_gt", pending_gt_);
+    out.write(group + "/heat_share_offsets", std::vector<double>(heat_share_.offsets.begin(), heat_share_.offsets.end()));
+    out.write(group + "/heat_share_cells", std::vector<double>(heat_share_.cells.begin(), heat_share_.cells.end()));
+    out.write(group + "/heat_share", heat_share_.weights);
+    out.write(group + "/heat_returned", std::vector<double>{heat_returned_, heat_unreturned_});
     out.write(group + "/totals", std::vector<double>{time_, heat_received_, mass_received_, heat_into_gas_});
     out.write(group + "/heat_deposited", std::vector<double>{heat_deposited_});
     if (mixture_) save_species(out, group + "/species");
@@ -927,6 +970,18 @@ class PorousZone final : public Component {
     pending_heat_ = in.read_doubles(group + "/pending_heat");
     pending_conductance_ = in.read_doubles(group + "/pending_conductance");
     pending_gt_ = in.read_doubles(group + "/pending_gt");
+    {
+      const auto offsets = in.read_doubles(group + "/heat_share_offsets");
+      const auto cells = in.read_doubles(group + "/heat_share_cells");
+      const auto returned = in.read_doubles(group + "/heat_returned");
+      heat_share_.offsets.assign(offsets.begin(), offsets.end());
+      heat_share_.cells.assign(cells.begin(), cells.end());
+      heat_share_.weights = in.read_doubles(group + "/heat_share");
+      if (heat_share_.offsets.empty() || returned.size() != 2 || heat_share_.cells.size() != heat_share_.weights.size())
+        throw InputError(SourceLocation{in.path(), 0, 0}, "'" + group + "/heat_share' is malformed");
+      heat_returned_ = returned[0];
+      heat_unreturned_ = returned[1];
+    }
     const auto tot = in.read_doubles(group + "/totals");
     if (tot.size() != 4) throw InputError(SourceLocation{in.path(), 0, 0}, "'" + group + "/totals' is malformed");
     time_ = tot[0];
@@ -947,7 +1002,9 @@ class PorousZone final : public Component {
     os.precision(6);
     os << mesh_->n_cells() << " cells, pressure drop " << pressure_drop() << " Pa, heat from the "
        << "particles " << heat_received_ << " J as they computed it, " << heat_into_gas_
-       << " J as the gas took it (the linearised exchange at the gas's new temperature)";
+       << " J as the gas took it (the linearised exchange at the gas's new temperature), the difference "
+       << heat_returned_ << " J handed back to the particles";
+    if (heat_unreturned_ != 0.0) os << " and " << heat_unreturned_ << " J not (no particles port to hand it back by)";
     if (mass_received_ != 0.0 && !mixture_) os << ", mass received (not transported) " << mass_received_ << " kg";
     std::ostringstream stages;
     stages.precision(3);
@@ -1242,6 +1299,53 @@ class PorousZone final : public Component {
     return props;
   }
 
+  // The exchange the zone takes implicitly, Q/interval - G (T - T*), books in each cell
+  // the heat the particles computed (Q, with the gas at T*) and the linearised part
+  // G (T* - T) at the gas's temperature of each step. That part is handed back to the
+  // particles of the cell in the share of their conductances w_pc G_p / G_c, through the
+  // particles port (ParticlesData::external_heat), so that the gas and the particles book
+  // the same heat: the gas is the fast side (it reaches the particles' temperature within
+  // an interval where the particles barely change), so the correction goes to the slow
+  // side, explicitly, where it is stable.
+  void set_heat_shares(const coupling::ParticleCellWeights& w, std::span<const double> conductance) {
+    heat_share_.clear();
+    if (!heat_slot_) return;
+    const std::size_t n = std::min(heat_slot_->size(), w.particles());
+    for (std::size_t p = 0; p < n; ++p) {
+      for (long k = w.offsets[p]; k < w.offsets[p + 1]; ++k) {
+        heat_share_.cells.push_back(w.cells[k]);
+        heat_share_.weights.push_back(w.weights[k] * conductance[p]);
+      }
+      heat_share_.offsets.push_back(static_cast<long>(heat_share_.cells.size()));
+    }
+  }
+  void book_linearised_heat(double dt) {
+    if (pending_conductance_.empty()) return;
+    const std::size_t nc = pending_conductance_.size();
+    if (linearised_heat_.size() != nc) linearised_heat_.assign(nc, 0.0);
+    for (std::size_t c = 0; c < nc; ++c)
+      linearised_heat_[c] += (pending_gt_[c] - pending_conductance_[c] * T_->cells()[c]) * dt;
+  }
+  void return_linearised_heat() {
+    if (linearised_heat_.empty()) return;
+    double returned = 0.0;
+    if (heat_slot_ && heat_share_.particles() > 0) {
+      auto& slot = *heat_slot_;
+      for (std::size_t p = 0; p < heat_share_.particles() && p < slot.size(); ++p) {
+        double q = 0.0;
+        for (long k = heat_share_.offsets[p]; k < heat_share_.offsets[p + 1]; ++k) {
+          const auto c = static_cast<std::size_t>(heat_share_.cells[k]);
+          if (pending_conductance_[c] > 0.0) q -= heat_share_.weights[k] / pending_conductance_[c] * linearised_heat_[c];
+        }
+        slot[p] += q;
+        returned += q;
+      }
+    }
+    heat_returned_ += returned;
+    heat_unreturned_ += -sum(linearised_heat_) - returned;
+    std::fill(linearised_heat_.begin(), linearised_heat_.end(), 0.0);
+  }
+
   // The particles' sources go with the weights of the porosity when the particles are the
   // ones coupled (same number, in the same order), else each to the cell holding it.
   const coupling::ParticleCellWeights& source_weights(const SourcesData& s) {
@@ -1521,6 +1625,10 @@ class PorousZone final : public Component {
   std::vector<Vec3> positions_, velocities_;
   std::vector<Vec3> u_superficial_, u_seen_;  // eps u and u from the face fluxes, per cell
   std::vector<double> pending_heat_, pending_conductance_, pending_gt_;
+  std::shared_ptr<std::vector<double>> heat_slot_;  // of the last particles exchange
+  coupling::ParticleCellWeights heat_share_;         // w_pc G_p of the particles of the slot
+  std::vector<double> linearised_heat_;              // J per cell this interval: sum over steps of G (T* - T) dt
+  double heat_returned_ = 0.0, heat_unreturned_ = 0.0;  // J since the start
   double heat_received_ = 0.0, heat_into_gas_ = 0.0, mass_received_ = 0.0;
   double seconds_[kStages] = {};  // wall time per coupling stage (the run log; not state)
   double heat_deposited_ = 0.0;   // the particles' heat as the cells received it
@@ -1604,6 +1712,9 @@ void register_cfd_porous_zone() {
                      {"min_porosity", "1", "smallest cell porosity"},
                      {"heat_received", "J", "heat the particles gave since the start, as they computed it"},
                      {"heat_into_gas", "J", "heat the gas took from the particles since the start, at its own temperature"},
+                     {"heat_returned", "J",
+                      "of heat_into_gas, the part beyond heat_received (the linearised exchange at the gas's temperature), "
+                      "handed back to the particles"},
                      {"heat_deposited", "J", "the particles' heat as the cells received it (sum over cells)"},
                      // With species (extra_probes() names them: y_outlet_H2O, mass_released_H2O, ...).
                      {"y_<patch>_<species>", "1", "area-averaged mass fraction of a species on a patch"},

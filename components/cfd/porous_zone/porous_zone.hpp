@@ -14,8 +14,11 @@
 // the released mass enters continuity (S_m = sum S_k) with the particles' velocity and its
 // enthalpy at their surface temperature; the density is the ideal gas's at each cell's T,
 // p and composition; D_k mixture-averaged from the thermo module or `diffusivity`.
-// It answers the bed's `surroundings` with the state of the cell around each particle and
-// writes the drag into the bed's force slot; it writes fluid_*.vtu beside particles_*.vtp,
+// It answers the bed's `surroundings` with the state of the cells around each particle
+// (averaged with the weights of the void fraction), writes the drag into the bed's force
+// slot and, into its heat slot, the heat it took from the particles at its own
+// temperature beyond what they computed (the linearised exchange), so that gas and
+// particles book the same heat; it writes fluid_*.vtu beside particles_*.vtp,
 // and with `outputs: [{type: openfoam, every: ...}]` the case OUTDIR/openfoam/ (mesh, U, p,
 // T, porosity, the species' mass fractions) that OpenFOAM's checkMesh, foamToVTK and paraFoam read.
 //

@@ -285,6 +285,20 @@ void BedThermal::update_interiors(double dt) {
   set_interior_surroundings();
   const double four_pi = 4.0 * std::numbers::pi;
   const double t0 = system_.time() - dt;
+  // The fluid's heat beyond what the particles computed, through their surfaces at a
+  // constant rate over this update.
+  std::vector<double> fluid_heat;
+  if (!fluid_heat_.empty()) {
+    fluid_heat.assign(n, 0.0);
+    for (std::size_t i = 0; i < n; ++i)
+      if (const auto it = fluid_heat_.find(st.id()[i]); it != fluid_heat_.end()) {
+        fluid_heat[i] = it->second;
+        fluid_heat_added_ += it->second;
+        fluid_heat_.erase(it);
+      }
+    for (const auto& [id, q] : fluid_heat_) fluid_heat_departed_ += q;
+    fluid_heat_.clear();
+  }
   double done = 0.0;
   while (done < dt) {
     copy_interior_outputs();
@@ -301,14 +315,22 @@ void BedThermal::update_interiors(double dt) {
       wall_heat += heat_[i];
     }
     if (stiff * h > 0.5) h = 0.5 / stiff;
+    if (!fluid_heat.empty())
+      for (std::size_t i = 0; i < n; ++i) {
+        const double R = heat.radius()[i];
+        heat.extra_heat_flux()[i] -= fluid_heat[i] / (four_pi * R * R * dt);  // (positive: leaving)
+      }
     if (surface_) surface_->apply(heat, t0 + done, h);
     b.step(t0 + done, h);
-    // The host booked all surface heat as taken from the fluid; the contacts' is not.
+    // The host booked all surface heat as taken from the fluid; the contacts' is not, nor
+    // the fluid's correction (the fluid has booked it).
     auto& pending = b.pending_sources().heat;
     for (std::size_t i = 0; i < n; ++i) {
       pending[i] += heat_[i] * h;
       heat_from_fluid_ += heat.surface_heat()[i] - heat_[i] * h;
     }
+    if (!fluid_heat.empty())
+      for (std::size_t i = 0; i < n; ++i) pending[i] += fluid_heat[i] * (h / dt);
     heat_from_walls_ += h * wall_heat;
     done += h;
   }
@@ -319,6 +341,12 @@ void BedThermal::update_interiors(double dt) {
       st.set_radius(i, heat.radius()[i], system_.materials()[static_cast<std::size_t>(st.material()[i])].density);
 }
 
+
+void BedThermal::add_fluid_heat(std::span<const std::int64_t> ids, std::span<const double> joules) {
+  if (!interior_) return;
+  for (std::size_t j = 0; j < ids.size() && j < joules.size(); ++j)
+    if (joules[j] != 0.0) fluid_heat_[ids[j]] += joules[j];
+}
 
 void BedThermal::take_sources(SourcesData& s) {
   auto& st = system_.particles();
@@ -428,6 +456,14 @@ void BedThermal::save(StateWriter& out, const std::string& group) const {
   if (!interior_) return;
   for (const auto& [key, values] : interior_->save()) out.write(group + "/interior/" + key, values);
   out.write_scalar(group + "/heat_from_fluid", heat_from_fluid_);
+  std::vector<double> ids, joules;
+  for (const auto& [id, q] : fluid_heat_) {
+    ids.push_back(static_cast<double>(id));
+    joules.push_back(q);
+  }
+  out.write(group + "/fluid_heat_ids", ids);
+  out.write(group + "/fluid_heat", joules);
+  out.write(group + "/fluid_heat_totals", std::vector<double>{fluid_heat_added_, fluid_heat_departed_});
 }
 
 void BedThermal::restore(const StateReader& in, const std::string& group) {
@@ -440,6 +476,15 @@ void BedThermal::restore(const StateReader& in, const std::string& group) {
                      "checkpoint interiors of '" + name_ + "' do not fit this flowsheet: " + e.what());
   }
   heat_from_fluid_ = in.read_scalar(group + "/heat_from_fluid");
+  const auto ids = in.read_doubles(group + "/fluid_heat_ids");
+  const auto joules = in.read_doubles(group + "/fluid_heat");
+  const auto totals = in.read_doubles(group + "/fluid_heat_totals");
+  if (ids.size() != joules.size() || totals.size() != 2)
+    throw InputError(SourceLocation{in.path(), 0, 0}, "'" + group + "/fluid_heat' is malformed");
+  fluid_heat_.clear();
+  for (std::size_t j = 0; j < ids.size(); ++j) fluid_heat_[static_cast<std::int64_t>(ids[j])] = joules[j];
+  fluid_heat_added_ = totals[0];
+  fluid_heat_departed_ = totals[1];
 }
 
 std::vector<std::string> BedThermal::summary() const {
@@ -449,6 +494,12 @@ std::vector<std::string> BedThermal::summary() const {
   h.precision(6);
   h << "interiors: heat from the fluid " << heat_from_fluid_ << " J, from the walls " << heat_from_walls_
     << " J; released with " << interior_->mass_released_total() << " kg of mass: " << interior_->heat_released_total() << " J";
+  if (fluid_heat_added_ != 0.0 || fluid_heat_departed_ != 0.0)
+    h << "; of the heat from the fluid, " << fluid_heat_added_
+      << " J is the fluid's correction (what it booked beyond what the particles computed)"
+      << (fluid_heat_departed_ != 0.0 ? ", and " + std::to_string(fluid_heat_departed_) +
+                                            " J more was meant for particles that had left"
+                                      : std::string());
   lines.push_back(h.str());
   for (const auto& proc : interior_->processes())
     for (auto& line : proc->summary()) lines.push_back(std::move(line));

@@ -16,8 +16,11 @@
 //   thermal: {..., interior: {cells: 10}, surface: {heat_flux: 5 kW/m2}}   # added to the contacts' heat
 #pragma once
 
+#include <cstdint>
+#include <map>
 #include <memory>
 #include <optional>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -62,6 +65,10 @@ class BedThermal {
   // What the particles gave the fluid since the last call, per particle of the store
   // (then the particles that left, where they left), into s (positions already set).
   void take_sources(flowsheet::SourcesData& s);
+  // Heat [J] the fluid booked for the particles `ids` beyond what they computed
+  // (flowsheet::ParticlesData::external_heat), added to them at the next interior update
+  // through their surfaces; what arrives for a particle that has left is tallied.
+  void add_fluid_heat(std::span<const std::int64_t> ids, std::span<const double> joules);
 
   // A thermal probe (mean_temperature, particle0_T, particle1_T, heat_from_walls,
   // heat_from_fluid, the processes' probes of particle 0); nullopt for another name.
@@ -102,6 +109,8 @@ class BedThermal {
   std::vector<std::array<double, 3>> velocities_;
   std::vector<flowsheet::FluidSample> samples_;
   double heat_from_fluid_ = 0.0;  // J the fluid gave the particles' surfaces since the start
+  std::map<std::int64_t, double> fluid_heat_;  // J by particle id, for the next interior update
+  double fluid_heat_added_ = 0.0, fluid_heat_departed_ = 0.0;  // J since the start
 };
 
 }  // namespace xdem::plugins

@@ -252,6 +252,9 @@ class ParticleBed final : public Component {
   double preferred_step() const override { return nominal_step_; }
 
   void advance(double, double sub, long steps) override {
+    // The forces a receiver wrote at this interval's exchange act over it (not one
+    // interval late): applying the same slot again is a no-op.
+    apply_external_forces();
     // The scheduler fits the nominal step into each coupling interval; the DEM runs the
     // steps in one go, so that the half kicks fuse.
     if (sub != system_->time_step()) system_->set_time_step(sub);
@@ -533,6 +536,7 @@ class ParticleBed final : public Component {
     const std::size_t n = st.size();
     if (port == "particles") {
       apply_external_forces();  // what the receiver wrote since the last exchange
+      if (heat_slot_ && thermal_) thermal_->add_fluid_heat(force_ids_, *heat_slot_);
       auto d = std::make_shared<ParticlesData>();
       d->positions.resize(n);
       d->velocities.resize(n);
@@ -545,6 +549,11 @@ class ParticleBed final : public Component {
       d->external_force = std::make_shared<std::vector<std::array<double, 3>>>(n, std::array<double, 3>{0.0, 0.0, 0.0});
       force_slot_ = d->external_force;
       force_ids_ = d->ids;
+      heat_slot_.reset();
+      if (thermal_ && thermal_->resolved() && !thermal_->has_surface()) {
+        d->external_heat = std::make_shared<std::vector<double>>(n, 0.0);
+        heat_slot_ = d->external_heat;
+      }
       return d;
     }
     if (port == "sources") {
@@ -1057,7 +1066,8 @@ class ParticleBed final : public Component {
   std::unique_ptr<BedThermal> thermal_;
   bool surroundings_given_ = false;
   std::shared_ptr<std::vector<std::array<double, 3>>> force_slot_;  // of the last particles exchange
-  std::vector<std::int64_t> force_ids_;
+  std::vector<std::int64_t> force_ids_;  // of the last particles exchange, for both slots
+  std::shared_ptr<std::vector<double>> heat_slot_;  // of the last particles exchange
   std::vector<Inflow> inflows_;
   bool inflow_step_checked_ = false;
   std::vector<Profile> profiles_;
