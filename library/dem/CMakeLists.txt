@@ -9,6 +9,7 @@ add_library(xdem_dem STATIC
   contact_submodels.cpp
   input_schema.cpp
   walls.cpp
+  drum.cpp
   neighbour_search.cpp
   system.cpp
   integration.cpp

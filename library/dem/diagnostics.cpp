@@ -35,12 +35,22 @@ void System::check_finite() const {
 }
 
 void System::remove_lost() {
-  if (!settings_.domain) return;
+  if (!settings_.domain && discharge_.empty()) return;
   const auto x = store_.position();
   std::vector<std::uint8_t> flags(store_.size(), 0);
   bool any = false;
   for (std::size_t i = 0; i < store_.size(); ++i) {
-    if (settings_.domain->contains(x[i])) continue;  // NaN positions are outside too
+    // Through a discharge plane first: the product of a continuous run, not a loss.
+    bool out = false;
+    for (const auto& d : discharge_) out = out || dot(x[i] - d.point, d.normal) > store_.radius()[i];
+    if (out) {
+      flags[i] = 1;
+      any = true;
+      discharged_.push_back({store_.id()[i], store_.field(*insertion_time_)[i], time_, store_.mass()[i],
+                             store_.radius()[i], x[i]});
+      continue;
+    }
+    if (!settings_.domain || settings_.domain->contains(x[i])) continue;  // NaN positions are outside too
     flags[i] = 1;
     any = true;
     LostParticle p{store_.id()[i], x[i], store_.velocity()[i], store_.radius()[i], store_.mass()[i], time_};

@@ -23,6 +23,18 @@ void add_inserted(System& system, const InsertionSpec& spec, const Vec3& c, doub
   system.add_particle(p);
 }
 
+// Whether a sphere at c would overlap a wall at its current pose (a rotating lifter
+// sweeping an inflow region): the same test as the check of the start state.
+bool overlaps_wall(const System& system, const Vec3& c, double radius) {
+  WallProximity prox;
+  for (std::size_t w = 0; w < system.wall_count(); ++w) {
+    const Wall& wall = system.wall(w);
+    for (std::size_t e = 0; e < wall.elements(); ++e)
+      if (wall.nearest(e, c, prox) && radius - prox.distance > 1e-9 * radius && prox.distance > -radius) return true;
+  }
+  return false;
+}
+
 std::uint64_t rotl(std::uint64_t x, int k) { return (x << k) | (x >> (64 - k)); }
 
 std::uint64_t splitmix64(std::uint64_t& x) {
@@ -240,7 +252,7 @@ std::size_t insert_random(System& system, const Region& region, std::size_t coun
     bool placed = false;
     for (std::size_t attempt = 0; attempt < attempts_per_particle; ++attempt) {
       const Vec3 c = region.sample(rng, radius);
-      if (!region.holds(c, radius) || grid.overlaps(c, radius)) continue;
+      if (!region.holds(c, radius) || grid.overlaps(c, radius) || overlaps_wall(system, c, radius)) continue;
       add_inserted(system, spec, c, radius, density);
       grid.add(c, radius);
       placed = true;

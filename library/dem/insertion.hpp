@@ -80,7 +80,7 @@ struct InsertionSpec {
 };
 
 // Random non-overlapping insertion of up to `count` particles into `region`, avoiding the
-// particles already in the system. Gives up after `attempts_per_particle` failed
+// particles already in the system and its walls at their current pose. Gives up after `attempts_per_particle` failed
 // candidates in a row; returns the number inserted (the caller reports a shortfall).
 std::size_t insert_random(System& system, const Region& region, std::size_t count, const InsertionSpec& spec,
                           Rng& rng, std::size_t attempts_per_particle = 1000);

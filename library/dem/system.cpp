@@ -36,6 +36,18 @@ void System::set_time(double t) {
   if (!std::isfinite(t)) throw std::invalid_argument("the DEM start time must be finite");
   time_ = t;
   for (auto& w : walls_) w->move_to(time_);
+  if (insertion_time_)  // everything there before the first step was inserted at the start
+    for (double& t0 : store_.field(*insertion_time_)) t0 = t;
+}
+
+void System::add_discharge(const DischargePlane& plane) {
+  const double n = norm(plane.normal);
+  if (!(n > 0.0) || !std::isfinite(n)) throw std::invalid_argument("a discharge plane needs a nonzero normal");
+  discharge_.push_back({plane.point, (1.0 / n) * plane.normal});
+  if (!insertion_time_) {
+    insertion_time_ = store_.add_field("insertion_time", 1, time_);
+    for (double& t0 : store_.field(*insertion_time_)) t0 = time_;
+  }
 }
 
 void System::set_time_step(double dt) {
@@ -48,7 +60,9 @@ std::size_t System::add_particle(const ParticleSpec& p) {
     throw std::invalid_argument("particle material index out of range");
   if (store_.next_id() >= kMaxId) throw std::invalid_argument("too many particles (ids are limited to 2^32)");
   forces_valid_ = false;
-  return store_.add(p);
+  const std::size_t i = store_.add(p);
+  if (insertion_time_) store_.field(*insertion_time_)[i] = time_;
+  return i;
 }
 
 std::size_t System::add_wall(std::unique_ptr<Wall> wall) {

@@ -19,7 +19,11 @@
 // Bad states are reported, never hidden: a non-finite force throws a SimulationError
 // naming the particle id, its position and the time; particles that leave the domain
 // box are removed at the next neighbour build, counted, logged with id, position and
-// time, and kept in lost_particles().
+// time, and kept in lost_particles(). Discharge planes (add_discharge: the outlet of a
+// rotary drum) take particles out as the product instead: a sphere wholly beyond such a
+// plane at a neighbour build is removed and recorded with its insertion time (a
+// per-particle field kept from then on), so the residence time distribution of a
+// continuous run follows (discharged()); both lists go into checkpoints.
 //
 // The contact graph (the lists with their history and contact fields) is a
 // dem::ContactGraph (contact_graph.hpp); the engine's implementation is split by concern:
@@ -76,6 +80,20 @@ struct LostParticle {
   Vec3 position, velocity;
   double radius = 0.0, mass = 0.0;
   double time = 0.0;
+};
+
+// A particle taken out through a discharge plane: residence time = time - inserted.
+struct DischargedParticle {
+  std::int64_t id = 0;
+  double inserted = 0.0, time = 0.0;  // s
+  double mass = 0.0, radius = 0.0;
+  Vec3 position;
+};
+
+// Half-space beyond which particles leave as discharge: a sphere whose centre lies more
+// than its radius beyond `point` along `normal`.
+struct DischargePlane {
+  Vec3 point, normal;
 };
 
 // One contact in touch, as seen in the last force evaluation (see record_contacts()).
@@ -174,6 +192,16 @@ class System {
   std::size_t contact_count() const;
   const std::vector<LostParticle>& lost_particles() const { return lost_; }
   std::size_t lost_count() const { return lost_total_; }
+
+  // ---- continuous operation: discharge and residence times
+  // Adds a discharge plane and the per-particle field "insertion_time" (s): particles
+  // added from now on get the clock's time, those already there the start time (set_time
+  // before the first step moves them with the clock). Before restore().
+  void add_discharge(const DischargePlane& plane);
+  const std::vector<DischargePlane>& discharge_planes() const { return discharge_; }
+  // Every particle discharged since the start, in the order they left.
+  const std::vector<DischargedParticle>& discharged() const { return discharged_; }
+  std::optional<FieldId> insertion_time_field() const { return insertion_time_; }
   TimeStepReport time_step_report() const;
   const StageTimes& stage_times() const { return times_; }
   const ContactStatistics& contact_statistics() const { return stats_; }
@@ -267,6 +295,9 @@ class System {
 
   std::vector<LostParticle> lost_;
   std::size_t lost_total_ = 0;
+  std::vector<DischargePlane> discharge_;
+  std::vector<DischargedParticle> discharged_;
+  std::optional<FieldId> insertion_time_;
   StageTimes times_;
   ContactStatistics stats_;
   struct ChunkStats {

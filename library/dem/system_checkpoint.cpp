@@ -47,6 +47,25 @@ void System::save(StateWriter& out, const std::string& group) const {
   out.write(g + "lost/id", lost_id);
   out.write(g + "lost/time", lost_t);
   out.write(g + "lost/position", lost_x);
+  if (!discharge_.empty()) {
+    std::vector<std::int64_t> id;
+    std::vector<double> inserted, t, mass, radius;
+    std::vector<StateVec3> x;
+    for (const auto& p : discharged_) {
+      id.push_back(p.id);
+      inserted.push_back(p.inserted);
+      t.push_back(p.time);
+      mass.push_back(p.mass);
+      radius.push_back(p.radius);
+      x.push_back(p.position.array());
+    }
+    out.write(g + "discharged/id", id);
+    out.write(g + "discharged/inserted", inserted);
+    out.write(g + "discharged/time", t);
+    out.write(g + "discharged/mass", mass);
+    out.write(g + "discharged/radius", radius);
+    out.write(g + "discharged/position", x);
+  }
 }
 
 void System::restore(const StateReader& in, const std::string& group) {
@@ -93,6 +112,19 @@ void System::restore(const StateReader& in, const std::string& group) {
     p.time = lt[k];
     p.position = Vec3(lx[k]);
     lost_.push_back(p);
+  }
+  discharged_.clear();
+  if (!discharge_.empty()) {
+    const auto id = in.read_ints(g + "discharged/id");
+    const auto inserted = in.read_doubles(g + "discharged/inserted");
+    const auto t = in.read_doubles(g + "discharged/time");
+    const auto mass = in.read_doubles(g + "discharged/mass");
+    const auto radius = in.read_doubles(g + "discharged/radius");
+    const auto x = in.read_vec3s(g + "discharged/position");
+    const std::size_t n = id.size();
+    if (inserted.size() != n || t.size() != n || mass.size() != n || radius.size() != n || x.size() != n)
+      throw InputError(where, "checkpoint datasets '" + g + "discharged/*' differ in length");
+    for (std::size_t k = 0; k < n; ++k) discharged_.push_back({id[k], inserted[k], t[k], mass[k], radius[k], Vec3(x[k])});
   }
   // The lists exactly as the interrupted run built them: from the positions and wall
   // poses of its last build, without removing or re-sorting anything.

@@ -64,6 +64,20 @@ WallSurface square(const Vec3& c, const Vec3& n, double size) {
   return m;
 }
 
+// Half extents along x, y and z of a circle of radius r about the unit axis a.
+Vec3 circle_extent(const Vec3& a, double r) {
+  return {r * std::sqrt(std::max(0.0, 1.0 - a.x * a.x)), r * std::sqrt(std::max(0.0, 1.0 - a.y * a.y)),
+          r * std::sqrt(std::max(0.0, 1.0 - a.z * a.z))};
+}
+
+// Whether the line (centre, axis) is the line (p, unit a): a turn about it leaves a shape
+// round about that line unchanged. `size` scales the tolerance.
+bool same_axis(const Vec3& centre, const Vec3& axis, const Vec3& p, const Vec3& a, double size) {
+  if (std::abs(std::abs(dot(axis, a)) - 1.0) > 1e-12) return false;
+  const Vec3 w = centre - p;
+  return norm(w - dot(w, a) * a) <= 1e-12 * std::max(1.0, size);
+}
+
 BoxCorners corners_of(const Vec3& lo, const Vec3& hi) {
   BoxCorners c;
   for (std::size_t k = 0; k < 8; ++k) c[k] = {(k & 1) ? hi.x : lo.x, (k & 2) ? hi.y : lo.y, (k & 4) ? hi.z : lo.z};
@@ -203,11 +217,13 @@ WallSurface PlaneWall::surface_local(const BoxCorners& box) const {
 
 // ---------------------------------------------------------------- rectangle
 
-RectangleWall::RectangleWall(const Vec3& centre, const Vec3& normal, const Vec3& u, double half_u, double half_v)
-    : c_(centre), n_(unit_or_throw(normal, "a rectangle's normal")), a_(half_u), b_(half_v) {
+RectangleWall::RectangleWall(const Vec3& centre, const Vec3& normal, const Vec3& u, double half_u, double half_v,
+                             double thickness)
+    : c_(centre), n_(unit_or_throw(normal, "a rectangle's normal")), a_(half_u), b_(half_v), half_t_(0.5 * thickness) {
   u_ = unit_or_throw(u - dot(u, n_) * n_, "a rectangle's edge direction u (not parallel to the normal)");
   v_ = cross(n_, u_);
   if (!(a_ > 0.0 && b_ > 0.0)) throw std::invalid_argument("a rectangle's half sizes must be positive");
+  if (!(half_t_ >= 0.0) || !std::isfinite(half_t_)) throw std::invalid_argument("a rectangle's thickness must not be negative");
 }
 
 bool RectangleWall::nearest_local(std::size_t, const Vec3& x, WallProximity& out) const {
@@ -218,20 +234,89 @@ bool RectangleWall::nearest_local(std::size_t, const Vec3& x, WallProximity& out
   const Vec3 d = x - out.point;
   out.distance = norm(d);
   out.normal = out.distance > 0.0 ? (1.0 / out.distance) * d : n_;
+  if (half_t_ > 0.0) {
+    // The slab's surface lies half a thickness out along the same normal.
+    out.distance -= half_t_;
+    out.point += half_t_ * out.normal;
+  }
   return true;
 }
 
 void RectangleWall::bounds_local(std::size_t, Vec3& lo, Vec3& hi) const {
   const Vec3 e{a_ * std::abs(u_.x) + b_ * std::abs(v_.x), a_ * std::abs(u_.y) + b_ * std::abs(v_.y),
                a_ * std::abs(u_.z) + b_ * std::abs(v_.z)};
+  const Vec3 t{half_t_, half_t_, half_t_};
+  lo = c_ - e - t;
+  hi = c_ + e + t;
+}
+
+WallSurface RectangleWall::surface_local(const BoxCorners&) const {
+  // A thin rectangle: one quad. A slab: its two faces and four sides (edges drawn sharp).
+  WallSurface m;
+  if (half_t_ == 0.0) {
+    m.points = {c_ - a_ * u_ - b_ * v_, c_ + a_ * u_ - b_ * v_, c_ + a_ * u_ + b_ * v_, c_ - a_ * u_ + b_ * v_};
+    m.polygons = {{0, 1, 2, 3}};
+    return m;
+  }
+  const double a = a_ + half_t_, b = b_ + half_t_;
+  for (double side : {-1.0, 1.0}) {
+    const Vec3 f = c_ + (side * half_t_) * n_;
+    for (const Vec3& p : {f - a * u_ - b * v_, f + a * u_ - b * v_, f + a * u_ + b * v_, f - a * u_ + b * v_})
+      m.points.push_back(p);
+  }
+  m.polygons = {{3, 2, 1, 0}, {4, 5, 6, 7}, {0, 1, 5, 4}, {1, 2, 6, 5}, {2, 3, 7, 6}, {3, 0, 4, 7}};
+  return m;
+}
+
+// ---------------------------------------------------------------- annulus
+
+AnnulusWall::AnnulusWall(const Vec3& centre, const Vec3& normal, double inner, double outer)
+    : c_(centre), n_(unit_or_throw(normal, "an annulus' normal")), u_(perpendicular(n_)), ri_(inner), ro_(outer) {
+  if (!(ri_ >= 0.0) || !(ro_ > ri_) || !std::isfinite(ro_))
+    throw std::invalid_argument("an annulus needs 0 <= inner_radius < outer_radius");
+}
+
+bool AnnulusWall::nearest_local(std::size_t, const Vec3& x, WallProximity& out) const {
+  const Vec3 w = x - c_;
+  const double h = dot(w, n_);
+  const Vec3 radial = w - h * n_;
+  const double rho = norm(radial);
+  // On the axis the closest points of a ring with a hole form a circle: any one will do.
+  const Vec3 er = rho > 0.0 ? (1.0 / rho) * radial : u_;
+  out.point = c_ + std::clamp(rho, ri_, ro_) * er;
+  const Vec3 d = x - out.point;
+  out.distance = norm(d);
+  out.normal = out.distance > 0.0 ? (1.0 / out.distance) * d : n_;
+  return true;
+}
+
+bool AnnulusWall::invariant_under_rotation(const Vec3& centre, const Vec3& axis) const {
+  return same_axis(centre, axis, c_, n_, ro_);
+}
+
+void AnnulusWall::bounds_local(std::size_t, Vec3& lo, Vec3& hi) const {
+  const Vec3 e = circle_extent(n_, ro_);
   lo = c_ - e;
   hi = c_ + e;
 }
 
-WallSurface RectangleWall::surface_local(const BoxCorners&) const {
+WallSurface AnnulusWall::surface_local(const BoxCorners&) const {
+  // 64 quads between the inner and the outer circle (a disc: triangles to the centre),
+  // counter-clockwise about the normal.
+  const std::size_t segments = 64;
+  const Vec3 v = cross(n_, u_);
   WallSurface m;
-  m.points = {c_ - a_ * u_ - b_ * v_, c_ + a_ * u_ - b_ * v_, c_ + a_ * u_ + b_ * v_, c_ - a_ * u_ + b_ * v_};
-  m.polygons = {{0, 1, 2, 3}};
+  for (std::size_t k = 0; k < segments; ++k) {
+    const double phi = 2.0 * std::numbers::pi * static_cast<double>(k) / static_cast<double>(segments);
+    const Vec3 e = std::cos(phi) * u_ + std::sin(phi) * v;
+    m.points.push_back(c_ + ri_ * e);
+    m.points.push_back(c_ + ro_ * e);
+  }
+  for (std::size_t k = 0; k < segments; ++k) {
+    const std::size_t a = 2 * k, b = 2 * k + 1, c = 2 * ((k + 1) % segments), d = c + 1;
+    if (ri_ > 0.0) m.polygons.push_back({a, b, d, c});
+    else m.polygons.push_back({a, b, d});
+  }
   return m;
 }
 
@@ -263,9 +348,7 @@ bool CylinderWall::nearest_local(std::size_t, const Vec3& x, WallProximity& out)
 }
 
 bool CylinderWall::invariant_under_rotation(const Vec3& centre, const Vec3& axis) const {
-  if (std::abs(std::abs(dot(axis, a_)) - 1.0) > 1e-12) return false;
-  const Vec3 w = centre - p_;
-  return norm(w - dot(w, a_) * a_) <= 1e-12 * std::max(1.0, r_);
+  return same_axis(centre, axis, p_, a_, r_);
 }
 
 void CylinderWall::bounds_local(std::size_t, Vec3& lo, Vec3& hi) const {
@@ -273,8 +356,7 @@ void CylinderWall::bounds_local(std::size_t, Vec3& lo, Vec3& hi) const {
   hi = {kInf, kInf, kInf};
   if (std::isfinite(s0_) && std::isfinite(s1_)) {
     const Vec3 e0 = p_ + s0_ * a_, e1 = p_ + s1_ * a_;
-    const Vec3 ext{r_ * std::sqrt(std::max(0.0, 1.0 - a_.x * a_.x)), r_ * std::sqrt(std::max(0.0, 1.0 - a_.y * a_.y)),
-                   r_ * std::sqrt(std::max(0.0, 1.0 - a_.z * a_.z))};
+    const Vec3 ext = circle_extent(a_, r_);
     lo = Vec3{std::min(e0.x, e1.x), std::min(e0.y, e1.y), std::min(e0.z, e1.z)} - ext;
     hi = Vec3{std::max(e0.x, e1.x), std::max(e0.y, e1.y), std::max(e0.z, e1.z)} + ext;
   }

@@ -1,7 +1,10 @@
 // Rigid walls of the DEM engine: planes (infinite and one-sided, or finite rectangles
 // touched from both sides), cylinders touched from inside or outside (infinite, or
 // finite between two axial positions; the ends are separate planes), and triangle meshes
-// read from STL files. A wall may move rigidly: it translates with a constant velocity
+// read from STL files, and flat rings (annuli, discs: the end plates of a drum with a
+// discharge opening). A rectangle may have a thickness: the slab it sweeps with a sphere
+// of half that thickness (rounded edges), one contact per particle however it touches
+// (a drum's lifter flight). A wall may move rigidly: it translates with a constant velocity
 // and rotates with a constant angular velocity about an axis through `centre`, so its
 // pose at time t is known in closed form (x = c + v t + R(w t)(x0 - c)), which keeps a
 // restarted run bit-for-bit identical. A rotating drum is a cylinder turning about its
@@ -12,7 +15,8 @@
 //   walls:
 //     - {type: plane, point: [0, 0, 0], normal: [0, 0, 1], material: steel}
 //     - {type: box, min: [0, 0, 0], max: [0.1, 0.1, 0.2 m], material: steel}     # six planes, facing inwards
-//     - {type: rectangle, centre: [...], normal: [...], u: [...], half_sizes: [a, b]}
+//     - {type: rectangle, centre: [...], normal: [...], u: [...], half_sizes: [a, b], thickness: 2 mm}
+//     - {type: annulus, centre: [...], normal: [...], inner_radius: 2 cm, outer_radius: 5 cm}
 //     - {type: cylinder, point: [0, 0, 0], axis: [1, 0, 0], radius: 0.1 m, side: inside,
 //        length: [0, 0.1 m], angular_velocity: [0.5 rad/s, 0, 0], rotation_centre: [0, 0, 0]}
 //     - {type: mesh, file: hopper.stl, scale: 0.001, material: steel}
@@ -125,10 +129,13 @@ class PlaneWall final : public Wall {
 };
 
 // Rectangle centred at `centre` with edges along u and v = normal x u, half sizes a, b;
-// touched from both sides and at its edges and corners.
+// touched from both sides and at its edges and corners. With a thickness t > 0 it is the
+// slab of points within t/2 of the rectangle: faces at +-t/2 and edges rounded with
+// radius t/2 (the distance to the rectangle minus t/2).
 class RectangleWall final : public Wall {
  public:
-  RectangleWall(const Vec3& centre, const Vec3& normal, const Vec3& u, double half_u, double half_v);
+  RectangleWall(const Vec3& centre, const Vec3& normal, const Vec3& u, double half_u, double half_v,
+                double thickness = 0.0);
   std::string kind() const override { return "rectangle"; }
   bool nearest_local(std::size_t e, const Vec3& x, WallProximity& out) const override;
   WallSurface surface_local(const BoxCorners& extent) const override;
@@ -136,7 +143,25 @@ class RectangleWall final : public Wall {
 
  private:
   Vec3 c_, n_, u_, v_;
-  double a_, b_;
+  double a_, b_, half_t_;
+};
+
+// Flat ring in the plane through `centre` with normal n: the points whose distance from
+// the centre lies in [inner, outer] (inner = 0: a disc), touched from both sides and at
+// its edges. Turning about its own axis leaves it unchanged (a drum's end plate; the
+// inner edge of an outlet plate is the weir the bed spills over).
+class AnnulusWall final : public Wall {
+ public:
+  AnnulusWall(const Vec3& centre, const Vec3& normal, double inner, double outer);
+  std::string kind() const override { return "annulus"; }
+  bool nearest_local(std::size_t e, const Vec3& x, WallProximity& out) const override;
+  WallSurface surface_local(const BoxCorners& extent) const override;
+  bool invariant_under_rotation(const Vec3& centre, const Vec3& axis) const override;
+  void bounds_local(std::size_t e, Vec3& lo, Vec3& hi) const override;
+
+ private:
+  Vec3 c_, n_, u_;
+  double ri_, ro_;
 };
 
 enum class CylinderSide { Inside, Outside };

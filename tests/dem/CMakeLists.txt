@@ -1,5 +1,5 @@
 xdem_add_test(test_dem
-  SOURCES test_chung_ooi.cpp test_contact_kernel.cpp test_contact_submodels.cpp test_neighbour.cpp test_contact_graph.cpp test_system.cpp test_thermal.cpp test_radiation.cpp test_wall_surface.cpp test_porosity_profile.cpp
+  SOURCES test_chung_ooi.cpp test_drum.cpp test_contact_kernel.cpp test_contact_submodels.cpp test_neighbour.cpp test_contact_graph.cpp test_system.cpp test_thermal.cpp test_radiation.cpp test_wall_surface.cpp test_porosity_profile.cpp
   LIBS xdem_dem xdem_io)
 # particles/bed end to end through the xdem program.
 xdem_add_test(test_particles_bed SOURCES test_particles_bed.cpp LIBS xdem_io VTK::CommonCore VTK::CommonDataModel VTK::IOXML LABEL cli)
