@@ -113,7 +113,7 @@ ContactSettings parse_contact(const Config& node) {
 // ------------------------------------------------------------------ walls
 
 const std::vector<std::string>& wall_types() {
-  static const std::vector<std::string> types{"plane", "box", "rectangle", "cylinder", "mesh"};
+  static const std::vector<std::string> types{"plane", "box", "rectangle", "annulus", "cylinder", "mesh", "drum"};
   return types;
 }
 
@@ -133,6 +133,14 @@ std::shared_ptr<Schema> wall_schema(const std::string& type) {
     s->vector("normal", "1", "normal of the rectangle").required().size(3);
     s->vector("u", "1", "direction of the first pair of edges").required().size(3);
     s->vector("half_sizes", "m", "half lengths along u and normal x u").required().size(2).positive();
+    s->quantity("thickness", "m", "a slab: the points within half this of the rectangle (rounded edges)")
+        .defaults("0")
+        .min(0.0);
+  } else if (type == "annulus") {
+    s->vector("centre", "m", "centre of the ring").required().size(3);
+    s->vector("normal", "1", "normal of its plane (the ring turns about it)").required().size(3);
+    s->quantity("inner_radius", "m", "radius of the hole (0: a disc)").defaults("0").min(0.0);
+    s->quantity("outer_radius", "m", "outer radius").required().positive();
   } else if (type == "cylinder") {
     s->vector("point", "m", "a point on the axis").required().size(3);
     s->vector("axis", "1", "axis direction").required().size(3);
@@ -142,6 +150,42 @@ std::shared_ptr<Schema> wall_schema(const std::string& type) {
   } else if (type == "mesh") {
     s->string("file", "STL file (ASCII or binary), relative to the flowsheet").required();
     s->quantity("scale", "1", "factor from the file's coordinates to metres").defaults("1").positive();
+  } else if (type == "drum") {
+    auto end = std::make_shared<Schema>();
+    end->quantity("opening", "m", "radius of the central opening of the end plate (0: closed; the drum's radius: no "
+                                  "plate). At the outlet its edge is the weir the bed spills over")
+        .defaults("0")
+        .min(0.0);
+    auto lifters = std::make_shared<Schema>();
+    lifters->integer("count", "number of flights, evenly spaced round the mantle").defaults("0").min(0).max(1000);
+    lifters->quantity("height", "m", "radial height of each flight, from the shell inwards (below the radius)").positive();
+    lifters->quantity("thickness", "m", "thickness of each flight (0: thin plates; a slab with rounded edges)")
+        .defaults("0")
+        .min(0.0);
+    lifters->vector("length", "m", "axial range [s0, s1] of the flights from the inlet end (default: the whole drum)")
+        .size(2);
+    lifters->quantity("angle", "rad", "angular position of the first flight about the axis (e.g. 15 degree)")
+        .defaults("0");
+    lifters->string("file", "STL file of the lifters instead of generated flights (drum frame at t = 0; every vertex "
+                            "inside the shell), relative to the flowsheet");
+    lifters->quantity("scale", "1", "factor from the STL file's coordinates to metres").defaults("1").positive();
+    s->vector("point", "m", "the axis at the inlet end plate").required().size(3);
+    s->vector("axis", "1", "axis direction from the inlet to the outlet; its tilt against gravity is the inclination")
+        .required()
+        .size(3);
+    s->quantity("inclination", "rad",
+                "tilt of the axis downwards towards the outlet (e.g. 3 degree); then 'axis' gives the horizontal "
+                "direction")
+        .min(0.0)
+        .max(1.5);
+    s->quantity("radius", "m", "inner radius of the mantle").required().positive();
+    s->quantity("length", "m", "axial length between the end plates").required().positive();
+    s->quantity("speed", "rad/s", "angular speed about the axis, right-handed (e.g. 20 rpm)").required();
+    s->map("inlet", "the end plate at 'point': {opening}").with(end);
+    s->map("outlet", "the end plate at point + length axis: {opening}; particles wholly beyond it are discharged")
+        .with(end);
+    s->map("lifters", "flights on the mantle: {count, height, thickness, length, angle} or {file, scale}").with(lifters);
+    return s;
   } else {
     throw std::logic_error("wall_schema: unknown wall type '" + type + "'");
   }

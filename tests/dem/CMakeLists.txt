@@ -6,3 +6,7 @@ xdem_add_test(test_particles_bed SOURCES test_particles_bed.cpp LIBS xdem_io VTK
 vtk_module_autoinit(TARGETS test_particles_bed MODULES VTK::CommonCore VTK::CommonDataModel VTK::IOXML)
 add_dependencies(test_particles_bed xdem)
 target_compile_definitions(test_particles_bed PRIVATE XDEM_BINARY="$<TARGET_FILE:xdem>")
+# particles/bed with a rotary drum wall: feed, discharge, residence times, restart, bad input.
+xdem_add_test(test_rotary_drum_bed SOURCES test_rotary_drum_bed.cpp LIBS xdem_io LABEL cli)
+add_dependencies(test_rotary_drum_bed xdem)
+target_compile_definitions(test_rotary_drum_bed PRIVATE XDEM_BINARY="$<TARGET_FILE:xdem>")

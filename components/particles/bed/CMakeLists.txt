@@ -1,1 +1,1 @@
-xdem_add_plugin(xdem_particles_bed SOURCES particles_bed.cpp bed_thermal.cpp REGISTER register_particles_bed LIBS xdem_dem)
+xdem_add_plugin(xdem_particles_bed SOURCES particles_bed.cpp bed_thermal.cpp bed_discharge.cpp REGISTER register_particles_bed LIBS xdem_dem)

@@ -182,8 +182,8 @@ void BedThermal::set_up_interior(std::size_t i, std::size_t k) {
   interior_->state().values(dem_id_)[k] = static_cast<double>(st.id()[i]);
 }
 
-// What the interiors of particles that left the domain gave the fluid since the last
-// exchange stays with the fluid, at the place the DEM lost them.
+// What the interiors of particles that left the domain (or were discharged) gave the
+// fluid since the last exchange stays with the fluid, at the place the DEM lost them.
 void BedThermal::keep_departed_sources(const std::vector<std::size_t>& order) {
   std::vector<char> kept(interior_->size(), 0);
   for (std::size_t k : order) kept[k] = 1;
@@ -192,10 +192,17 @@ void BedThermal::keep_departed_sources(const std::vector<std::size_t>& order) {
   for (std::size_t k = 0; k < kept.size(); ++k) {
     if (kept[k]) continue;
     flowsheet::Position where{0.0, 0.0, 0.0};
-    for (auto it = system_.lost_particles().rbegin(); it != system_.lost_particles().rend(); ++it)
+    bool found = false;
+    for (auto it = system_.lost_particles().rbegin(); !found && it != system_.lost_particles().rend(); ++it)
       if (static_cast<double>(it->id) == ids[k]) {
         where = it->position.array();
-        break;
+        found = true;
+      }
+    // Or discharged through the outlet of a continuous run.
+    for (auto it = system_.discharged().rbegin(); !found && it != system_.discharged().rend(); ++it)
+      if (static_cast<double>(it->id) == ids[k]) {
+        where = it->position.array();
+        found = true;
       }
     const std::size_t j = departed_.size();
     departed_positions_.push_back(where);

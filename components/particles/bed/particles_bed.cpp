@@ -1,5 +1,6 @@
 #include "components/particles/bed/particles_bed.hpp"
 
+#include "components/particles/bed/bed_discharge.hpp"
 #include "components/particles/bed/bed_thermal.hpp"
 
 #include <algorithm>
@@ -96,6 +97,14 @@ std::shared_ptr<Schema> profile_schema() {
   return s;
 }
 
+// An item of `discharge:`.
+std::shared_ptr<Schema> discharge_plane_schema() {
+  auto s = std::make_shared<Schema>();
+  s->vector("point", "m", "a point of the plane").required().size(3);
+  s->vector("normal", "1", "towards the outside: particles wholly beyond leave as discharge").required().size(3);
+  return s;
+}
+
 std::shared_ptr<Schema> bed_schema() {
   auto neighbour = std::make_shared<Schema>();
   neighbour->quantity("skin", "m", "Verlet skin (default: 20 % of the largest radius)").positive();
@@ -119,9 +128,11 @@ std::shared_ptr<Schema> bed_schema() {
   s->list("interactions", "properties of material pairs: [{materials: [a, b], restitution, friction, rolling_friction}]")
       .with(interaction_schema());
   ParamSpec& walls = s->list("walls",
-                             "walls: plane {point, normal}, box {min, max}, rectangle {centre, normal, u, half_sizes}, "
-                             "cylinder {point, axis, radius, side, length}, mesh {file, scale}; each with material and "
-                             "optional velocity, angular_velocity, rotation_centre");
+                             "walls: plane {point, normal}, box {min, max}, rectangle {centre, normal, u, half_sizes, "
+                             "thickness}, annulus {centre, normal, inner_radius, outer_radius}, cylinder {point, axis, "
+                             "radius, side, length}, mesh {file, scale}, each with material and optional velocity, "
+                             "angular_velocity, rotation_centre; and a rotary drum {point, axis, inclination, radius, "
+                             "length, speed, inlet, outlet, lifters} turning as a whole, whose outlet discharges");
   for (const auto& type : dem::wall_types()) walls.form("type: " + type, dem::wall_schema(type));
   ParamSpec& insertion =
       s->list("insertion",
@@ -130,6 +141,13 @@ std::shared_ptr<Schema> bed_schema() {
               "velocity, seed, temperature")
           .required();
   for (const auto& type : dem::insertion_types()) insertion.form("type: " + type, dem::insertion_schema(type));
+  s->list("discharge", "planes the product leaves through (a drum wall discharges at its outlet by itself): "
+                       "[{point, normal}]; discharged particles are counted with their residence times")
+      .with(discharge_plane_schema());
+  s->quantity("discharge_window", "s", "the probes discharge_rate and discharge_mass_rate average over this last "
+                                       "stretch of time")
+      .defaults("1")
+      .positive();
   s->map("neighbour", "neighbour search").with(neighbour);
   s->map("packing_region", "box for the probe packing_fraction").with(box);
   s->quantity("hold_after", "s",
@@ -227,9 +245,12 @@ class ParticleBed final : public Component {
     }
     if (p.given("profiles")) add_profiles(p.node("profiles"));
     if (p.given("walls")) add_walls(p.node("walls"));
+    discharge_window_ = p.quantity("discharge_window");
+    if (p.given("discharge")) add_discharge(p.node("discharge"));
     if (p.given("thermal")) thermal_ = std::make_unique<BedThermal>(*system_, p, name());
     max_initial_overlap_ = p.quantity("max_initial_overlap");
     add_particles(p.node("insertion"));
+    for (const auto& d : drums_) check_drum(d, largest_diameter_, domain_);
     if (p.given("hold_after")) {
       hold_after_ = p.quantity("hold_after");
       if (!inflows_.empty())
@@ -314,6 +335,12 @@ class ParticleBed final : public Component {
       for (const auto& f : inflows_) c += q == "inserted" ? f.inserted : f.blocked;
       return static_cast<double>(c);
     }
+    if (const auto v = discharge_probe(*system_, q, discharge_window_)) {
+      if (q != "fed" && q != "held_mass" && system_->discharge_planes().empty())
+        throw SimulationError(name(), q, "probe " + name() + "." + q, system_->time(),
+                              "the probe " + q + " needs a drum wall or a 'discharge' plane");
+      return *v;
+    }
     if (q == "coordination_number") {
       const auto c = system_->coordination_numbers();
       double sum = 0.0;
@@ -368,11 +395,15 @@ class ParticleBed final : public Component {
   std::vector<std::string> profile_files() const override {
     std::vector<std::string> out;
     for (const auto& pr : profiles_) out.push_back(name() + "_" + pr.name + ".csv");
+    if (!system_->discharge_planes().empty()) out.push_back(name() + "_residence_times.csv");
     return out;
   }
 
   // Each profile as OUTDIR/<bed>_<profile>.csv, rewritten with the profile of this time.
   void write_profiles(const std::string& outdir, double t) const override {
+    if (!system_->discharge_planes().empty())
+      write_residence_times(*system_, (std::filesystem::path(outdir) / (name() + "_residence_times.csv")).string(),
+                            name(), t);
     for (const auto& pr : profiles_) {
       const dem::RadialProfile& p = profile_now(pr);
       const std::string file = (std::filesystem::path(outdir) / (name() + "_" + pr.name + ".csv")).string();
@@ -571,6 +602,9 @@ class ParticleBed final : public Component {
        << st.integrate << ", thread reduction " << st.reduce;
     lines.push_back(os.str());
     lines.push_back(system_->time_step_report().message);
+    if (!system_->discharge_planes().empty())
+      for (auto& line : discharge_summary(*system_, static_cast<std::size_t>(system_->particles().next_id())))
+        lines.push_back(std::move(line));
     if (thermal_)
       for (auto& line : thermal_->summary()) lines.push_back(std::move(line));
     return lines;
@@ -711,6 +745,10 @@ class ParticleBed final : public Component {
         item["type"].fail("unknown wall type '" + type + "'; " + suggest(type, kinds));
       const Parameters w(dem::wall_schema(type), item);
       const int material = material_index(system_->materials(), w, "material");
+      if (type == "drum") {
+        add_drum(w, material, k);
+        continue;
+      }
       dem::WallMotion motion;
       if (w.given("velocity")) motion.velocity = vec3(w.vector("velocity"));
       if (w.given("angular_velocity")) motion.angular_velocity = vec3(w.vector("angular_velocity"));
@@ -724,7 +762,11 @@ class ParticleBed final : public Component {
         } else if (type == "rectangle") {
           const auto hs = w.vector("half_sizes");
           made.push_back(std::make_unique<dem::RectangleWall>(vec3(w.vector("centre")), vec3(w.vector("normal")),
-                                                              vec3(w.vector("u")), hs[0], hs[1]));
+                                                              vec3(w.vector("u")), hs[0], hs[1],
+                                                              w.quantity("thickness")));
+        } else if (type == "annulus") {
+          made.push_back(std::make_unique<dem::AnnulusWall>(vec3(w.vector("centre")), vec3(w.vector("normal")),
+                                                            w.quantity("inner_radius"), w.quantity("outer_radius")));
         } else if (type == "cylinder") {
           double s0 = -INFINITY, s1 = INFINITY;
           if (w.given("length")) {
@@ -754,6 +796,40 @@ class ParticleBed final : public Component {
     }
   }
 
+  // A rotary drum: its walls turn together; its outlet plane discharges.
+  void add_drum(const Parameters& w, int material, std::size_t k) {
+    BedDrum d = parse_drum(w, system_->settings().gravity);
+    std::vector<std::unique_ptr<dem::Wall>> made;
+    try {
+      made = dem::drum_walls(d.spec);
+    } catch (const dem::DrumError& e) {
+      fail_drum(w, e);
+    }
+    const std::string base = w.given("name") ? w.string("name") : "drum " + std::to_string(k);
+    const std::size_t plates = (d.spec.inlet_opening < d.spec.radius) + (d.spec.outlet_opening < d.spec.radius);
+    for (std::size_t e = 0; e < made.size(); ++e) {
+      made[e]->material = material;
+      // The parts by name, so that ParaView can colour them (and thermal wall_temperatures address them).
+      const bool inlet_plate = e == 1 && d.spec.inlet_opening < d.spec.radius;
+      made[e]->name = e == 0 ? base + " mantle"
+                      : e <= plates ? base + (inlet_plate ? " inlet" : " outlet")
+                                    : base + " lifters";
+      system_->add_wall(std::move(made[e]));
+    }
+    const Vec3 a = normalized(d.spec.axis);
+    system_->add_discharge({d.spec.point + d.spec.length * a, a});
+    drums_.push_back(std::move(d));
+  }
+
+  void add_discharge(const Config& list) {
+    for (std::size_t k = 0; k < list.size(); ++k) {
+      const Parameters q(discharge_plane_schema(), list[k]);
+      const Vec3 n = vec3(q.vector("normal"));
+      if (!(norm(n) > 0.0)) q.fail("normal", "the discharge plane's normal needs a direction (not [0, 0, 0])");
+      system_->add_discharge({vec3(q.vector("point")), n});
+    }
+  }
+
   void add_particles(const Config& list) {
     if (!list.is_sequence() || list.size() == 0) list.fail("'insertion' needs at least one entry");
     for (std::size_t k = 0; k < list.size(); ++k) {
@@ -766,6 +842,7 @@ class ParticleBed final : public Component {
       const Parameters q(dem::insertion_schema(type), item);
       dem::InsertionSpec spec;
       spec.diameter = dem::parse_diameter(q.node("diameter"));
+      largest_diameter_ = std::max(largest_diameter_, spec.diameter.largest());
       spec.material = material_index(system_->materials(), q, "material");
       spec.velocity = vec3(q.vector("velocity"));
       spec.angular_velocity = vec3(q.vector("angular_velocity"));
@@ -1061,6 +1138,9 @@ class ParticleBed final : public Component {
   std::vector<Inflow> inflows_;
   bool inflow_step_checked_ = false;
   std::vector<Profile> profiles_;
+  std::vector<BedDrum> drums_;
+  double largest_diameter_ = 0.0;
+  double discharge_window_ = 1.0;
 };
 
 }  // namespace
@@ -1086,6 +1166,13 @@ void register_particles_bed() {
       {"inserted", "1", "particles the inflows have inserted since the start"},
       {"blocked", "1", "particles the inflows could not insert (their region was full)"},
       {"packing_fraction", "1", "solid fraction in packing_region"},
+      {"fed", "1", "particles that entered the bed since the start (at the start and by inflows)"},
+      {"held_mass", "kg", "mass of the particles in the bed"},
+      {"discharged", "1", "particles discharged through the drum's outlet or a discharge plane since the start"},
+      {"discharged_mass", "kg", "their mass"},
+      {"discharge_rate", "1/s", "particles discharged per second over the last discharge_window"},
+      {"discharge_mass_rate", "kg/s", "mass discharged per second over the last discharge_window"},
+      {"mean_residence_time", "s", "mean residence time (discharge - insertion time) of the discharged particles"},
       {"mean_diameter", "m", "number-mean particle diameter d10 (0 without particles)"},
       {"sauter_diameter", "m", "Sauter mean diameter d32 = sum d^3 / sum d^2 (0 without particles)"},
       {"mean_temperature", "K", "mass-weighted mean particle temperature (thermal DEM)"},
@@ -1113,7 +1200,7 @@ void register_particles_bed() {
       "particles/bed",
       "A bed of soft spheres simulated with the DEM engine: Hertz or linear contacts with damping from the "
       "restitution, Mindlin tangential spring with history and Coulomb limit, rolling resistance, plane, box, "
-      "cylinder and STL walls that may translate and rotate, insertion by random packing, lattice or list with "
+      "cylinder and STL walls that may translate and rotate, rotary drums with lifters and a discharge, insertion by random packing, lattice or list with "
       "size distributions; velocity-Verlet integration with linked-cell neighbour search.",
       bed_schema(), [](const Parameters& p, const BuildContext& ctx) { return std::make_unique<ParticleBed>(p, ctx); },
       ComponentInfo{ports, probes});

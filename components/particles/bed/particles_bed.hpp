@@ -4,9 +4,13 @@
 // damping from the restitution, Mindlin tangential spring with history and Coulomb limit,
 // constant-torque or elastic-plastic rolling resistance), rigid walls that may translate
 // and rotate (a rotating drum), and insertion by random packing, lattice or explicit list
-// with size distributions, or during the run by a rate-based inflow into a region. Particles leaving the domain box are removed, counted and
-// reported with id, position and time; a non-finite force stops the run with the
-// particle's id, position and time. Optionally (`thermal`) the particles carry
+// with size distributions, or during the run by a rate-based inflow into a region. A
+// rotary drum (walls: [{type: drum, ...}], dem/drum.hpp: mantle, end plates with openings,
+// lifters, inclined, all turning as one) runs continuously: particles past its outlet (or a
+// `discharge` plane) are discharged with their residence times (bed_discharge.hpp).
+// Particles leaving the domain box are removed, counted and reported with id, position
+// and time; a non-finite force stops the run with the particle's id, position and time.
+// Optionally (`thermal`) the particles carry
 // temperatures, lumped or with each particle's interior resolved by the 1D energy
 // equation of library/particle, that exchange heat by contact conduction (seed eq.
 // nconduction), radiation with view factors (seed eq. nradiation) and with walls of
@@ -45,6 +49,10 @@
 //       - {type: cylinder, point: [0, 0, 0], axis: [1, 0, 0], radius: 5 cm, side: inside,
 //          angular_velocity: [2 rad/s, 0, 0], material: glass}
 //       - {type: mesh, file: funnel.stl, scale: 0.001, material: glass}
+//       - {type: drum, point: [0, 0, 0], axis: [1, 0, 0], inclination: 5 degree, radius: 5 cm, length: 25 cm,
+//          speed: 40 rpm, outlet: {opening: 3 cm}, lifters: {count: 6, height: 8 mm, thickness: 2 mm}}
+//     discharge: [{point: [0.3, 0, 0], normal: [1, 0, 0]}]   # a plane the product leaves through
+//     discharge_window: 1 s              # probes discharge_rate, discharge_mass_rate
 //     insertion:
 //       - {type: random, count: 2000, region: {min: [...], max: [...]}, material: glass, seed: 1,
 //          diameter: {distribution: normal, mean: 3 mm, std: 0.3 mm, min: 2 mm, max: 4 mm}}
