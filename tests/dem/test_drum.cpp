@@ -1,5 +1,5 @@
 // The rotary drum of the DEM engine (dem/drum.hpp): its walls (mantle, end plates with
-// openings, lifters as slabs) turn rigidly, so that the closest point of every wall to a
+// openings, lifters as slabs or from an STL mesh) turn rigidly, so that the closest point of every wall to a
 // point carried along by the rotation is the rotated closest point, at the same distance,
 // moving at w x r; a particle held in the corner between a lifter and the shell is carried
 // at w x r; tilting the axis moves a bed towards the outlet; geometry that cannot be built
@@ -85,6 +85,18 @@ TEST_CASE("a drum's mantle, end plates and lifters turn rigidly about its axis",
   CHECK(walls[2]->kind() == "annulus");
   for (std::size_t k = 3; k < 8; ++k) CHECK(walls[k]->kind() == "rectangle");
   const Vec3 a = normalized(d.axis);
+  // Lifters from an STL file instead: two triangles of a flight inside the shell, turning too.
+  DrumSpec with_mesh = d;
+  with_mesh.lifters.count = 0;
+  {
+    const Vec3 u = normalized(cross(a, Vec3{0, 0, 1})), base = d.point + 0.04 * u;
+    const Vec3 tip = d.point + 0.03 * u;
+    with_mesh.lifters.mesh = SurfaceMesh{{base + 0.01 * a, base + 0.19 * a, tip + 0.19 * a, tip + 0.01 * a},
+                                         {{0, 1, 2}, {0, 2, 3}}};
+  }
+  for (auto& w : drum_walls(with_mesh)) walls.push_back(std::move(w));
+  REQUIRE(walls.size() == 12);  // and its own mantle and plates
+  CHECK(walls.back()->kind() == "mesh");
   Rng rng(3);
   for (double t : {0.0, 0.37, 1.9}) {
     for (auto& w : walls) w->move_to(t);
@@ -95,17 +107,18 @@ TEST_CASE("a drum's mantle, end plates and lifters turn rigidly about its axis",
       const Vec3 u = normalized(cross(a, Vec3{0, 0, 1})), v = cross(a, u);
       const Vec3 x0 = d.point + s * a + (rho * std::cos(angle)) * u + (rho * std::sin(angle)) * v;
       const Vec3 xt = rotate(x0, d.point, a, phi);
-      for (auto& w : walls) {
-        WallProximity p0, pt;
-        const bool hit0 = w->nearest_local(0, x0, p0);  // the frame at t = 0
-        REQUIRE(w->nearest(0, xt, pt) == hit0);
-        if (!hit0) continue;
-        CHECK(pt.distance == Approx(p0.distance).margin(1e-12));
-        CHECK(norm(pt.point - rotate(p0.point, d.point, a, phi)) < 1e-12);
-        // Its surface moves at w x r about the axis.
-        const Vec3 expect = cross(d.speed * a, pt.point - d.point);
-        CHECK(norm(w->velocity_at(pt.point) - expect) < 1e-12);
-      }
+      for (auto& w : walls)
+        for (std::size_t e = 0; e < w->elements(); ++e) {
+          WallProximity p0, pt;
+          const bool hit0 = w->nearest_local(e, x0, p0);  // the frame at t = 0
+          REQUIRE(w->nearest(e, xt, pt) == hit0);
+          if (!hit0) continue;
+          CHECK(pt.distance == Approx(p0.distance).margin(1e-12));
+          CHECK(norm(pt.point - rotate(p0.point, d.point, a, phi)) < 1e-12);
+          // Its surface moves at w x r about the axis.
+          const Vec3 expect = cross(d.speed * a, pt.point - d.point);
+          CHECK(norm(w->velocity_at(pt.point) - expect) < 1e-12);
+        }
     }
   }
   // The lifters stand on the shell, reach height h inwards and are t thick: at t = 0 the

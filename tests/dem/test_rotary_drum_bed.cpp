@@ -1,4 +1,5 @@
-// particles/bed with a rotary drum wall, end to end through the xdem program: a small
+// particles/bed with a rotary drum wall, end to end through the xdem program:
+// flowsheets/rotary_drum_continuous.yaml runs (shortened) and discharges; a small
 // inclined drum fed by an inflow discharges over its outlet weir; every probe row keeps
 // the balance fed = held + discharged + lost; the residence time table holds one row per
 // discharged particle whose residence time is its discharge time minus its insertion
@@ -187,4 +188,20 @@ TEST_CASE("a drum that cannot work is refused before the run", "[bed][cli][drum]
     CHECK(r.output.find(bad.expect) != std::string::npos);
     CHECK(r.output.find(p.filename().string() + ":") != std::string::npos);  // located
   }
+}
+
+TEST_CASE("flowsheets/rotary_drum_continuous.yaml runs, discharges and writes its residence times", "[bed][cli][drum]") {
+  const fs::path out = scratch("continuous_out");
+  const Result r = run_xdem("run '" + std::string(XDEM_SOURCE_DIR) + "/flowsheets/rotary_drum_continuous.yaml' -o '" +
+                            out.string() + "' -q --set time.end=2 --set outputs.0.every=1");
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  const auto table = xdem::testing::read_probe_table(out / "probes.csv");
+  const auto& fed = table.at("drum.fed");
+  CHECK(fed.back() == Approx(300).margin(2));  // 150 per second
+  CHECK(table.at("drum.discharged").back() > 20);
+  CHECK(table.at("drum.lost").back() == 0);
+  CHECK(fed.back() == table.at("drum.count").back() + table.at("drum.discharged").back());
+  CHECK(fs::exists(out / "drum_residence_times.csv"));
+  CHECK(fs::exists(out / "walls.pvd"));
 }
