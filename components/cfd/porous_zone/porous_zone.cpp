@@ -12,6 +12,7 @@
 #include "core/error.hpp"
 #include "core/log.hpp"
 #include "core/strings.hpp"
+#include "coupling/linearised_heat.hpp"
 #include "coupling/particle_fluid_exchange.hpp"
 #include "flowsheet/component.hpp"
 #include "fluid/boundary_conditions.hpp"
@@ -536,7 +537,7 @@ class PorousZone final : public Component {
         throw SimulationError(name(), "particle position", where.str(), time_, "outside every cell of the zone's mesh");
       }
       coupled_ = true;
-      heat_slot_ = d.external_heat;
+      linearised_.set_slot(d.external_heat);
       apply_porosity();
       // The forces of the fluid on the particles, held by the bed until the next exchange.
       std::vector<Vec3> force(positions_.size());
@@ -558,28 +559,17 @@ class PorousZone final : public Component {
       // particles are coupled, else the cell holding each particle).
       const std::size_t nc = static_cast<std::size_t>(mesh_->n_cells());
       const bool implicit = s.conductance.size() == s.heat.size() && s.fluid_temperature.size() == s.heat.size();
-      std::vector<double> GT(s.heat.size(), 0.0);
-      if (implicit)
-        for (std::size_t i = 0; i < GT.size(); ++i) GT[i] = s.conductance[i] * s.fluid_temperature[i];
       // Heat is extensive: what arrives adds to what is pending (a restart repeats the
       // exchange with nothing more). The conductances describe the particles over the
       // last interval: a message without them (that repeat, before the particles have
       // seen the fluid again) leaves the last ones.
       pending_heat_.resize(nc, 0.0);
-      if (implicit) {
-        pending_conductance_.assign(nc, 0.0);
-        pending_gt_.assign(nc, 0.0);
-      }
       StageTimer timer(seconds_[kDeposit]);
       const coupling::ParticleCellWeights& w = source_weights(s);
       const double heat_before = sum(pending_heat_);
       coupling::deposit(w, s.heat, pending_heat_);
       heat_deposited_ += sum(pending_heat_) - heat_before;
-      if (implicit) {
-        coupling::deposit(w, s.conductance, pending_conductance_);
-        coupling::deposit(w, GT, pending_gt_);
-        set_heat_shares(w, s.conductance);
-      }
+      if (implicit) linearised_.receive(w, s.conductance, s.fluid_temperature, nc);
       heat_received_ += s.total_heat();
       const double m = s.total_mass();
       mass_received_ += m;
@@ -619,12 +609,12 @@ class PorousZone final : public Component {
       auto& src = energy_->source();
       auto& sp = energy_->source_coefficient();
       const bool given = !pending_heat_.empty();
-      const bool implicit = given && !pending_conductance_.empty();
+      const bool implicit = given && linearised_.pending();
       for (long c = 0; c < mesh_->n_cells(); ++c) {
         const double V = mesh_->cell_volumes()[c];
         const double q = given ? pending_heat_[c] / interval : 0.0;
-        src[c] = (q + (implicit ? pending_gt_[c] : 0.0)) / V;
-        sp[c] = implicit ? -pending_conductance_[c] / V : 0.0;
+        src[c] = (q + (implicit ? linearised_.gt()[c] : 0.0)) / V;
+        sp[c] = implicit ? -linearised_.conductance()[c] / V : 0.0;
       }
       released_enthalpy_sources(interval);
     }
@@ -650,7 +640,7 @@ class PorousZone final : public Component {
         switch_inlet_temperatures(t + interval, interval);
         set_energy_coefficients();
         energy_->solve_steady(flow_->mass_flux());
-        book_linearised_heat(interval);
+        linearised_.book(T_->cells(), interval);
       }
       solve_species(0.0);
       tally_boundary_flows(interval);
@@ -669,7 +659,7 @@ class PorousZone final : public Component {
           switch_inlet_temperatures(t + static_cast<double>(k + 1) * dt, dt);
           set_energy_coefficients();
           energy_->advance(flow_->mass_flux(), dt);
-          book_linearised_heat(dt);
+          linearised_.book(T_->cells(), dt);
         }
         solve_species(dt);
         tally_boundary_flows(dt);
@@ -681,8 +671,8 @@ class PorousZone final : public Component {
       // What the gas took from the particles' sources over the interval: the heat they
       // gave and the linearised part at the gas's temperature of each step, which goes
       // back to the particles.
-      heat_into_gas_ += sum(pending_heat_) + sum(linearised_heat_);
-      return_linearised_heat();
+      heat_into_gas_ += sum(pending_heat_) + linearised_.booked_total();
+      linearised_.give_back();
       // The released gas's own enthalpy at the gas's temperature, which the temperature
       // equation takes out (it stays with the mass).
       for (std::size_t c = 0; c < enthalpy_b_.size(); ++c)
@@ -696,8 +686,7 @@ class PorousZone final : public Component {
     enthalpy_b_.clear();
     enthalpy_T_.clear();
     pending_heat_.clear();
-    pending_conductance_.clear();
-    pending_gt_.clear();
+    linearised_.clear_pending();
     time_ = t + interval;
     update_coupling_fields();
   }
@@ -770,7 +759,7 @@ class PorousZone final : public Component {
         if (z.name == q.substr(pre.size())) return zone_average(z, pre.substr(0, pre.size() - 1));
     }
     if (q == "heat_into_gas") return heat_into_gas_;
-    if (q == "heat_returned") return heat_returned_;
+    if (q == "heat_returned") return linearised_.returned();
     if (q == "heat_deposited") return heat_deposited_;
     if (mixture_)
       if (const auto v = species_probe(q)) return *v;
@@ -886,12 +875,7 @@ class PorousZone final : public Component {
     out.write(group + "/flow", flow_->save_state());
     out.write(group + "/temperature", energy_ ? energy_->save_state() : T_->cells());
     out.write(group + "/pending_heat", pending_heat_);
-    out.write(group + "/pending_conductance", pending_conductance_);
-    out.write(group + "/pending_gt", pending_gt_);
-    out.write(group + "/heat_share_offsets", std::vector<double>(heat_share_.offsets.begin(), heat_share_.offsets.end()));
-    out.write(group + "/heat_share_cells", std::vector<double>(heat_share_.cells.begin(), heat_share_.cells.end()));
-    out.write(group + "/heat_share", heat_share_.weights);
-    out.write(group + "/heat_returned", std::vector<double>{heat_returned_, heat_unreturned_});
+    linearised_.save(out, group);
     out.write(group + "/totals", std::vector<double>{time_, heat_received_, mass_received_, heat_into_gas_});
     out.write(group + "/heat_deposited", std::vector<double>{heat_deposited_});
     if (mixture_) save_species(out, group + "/species");
@@ -968,20 +952,7 @@ class PorousZone final : public Component {
       throw InputError(SourceLocation{in.path(), 0, 0}, "'" + group + "/temperature' does not fit the zone: " + e.what());
     }
     pending_heat_ = in.read_doubles(group + "/pending_heat");
-    pending_conductance_ = in.read_doubles(group + "/pending_conductance");
-    pending_gt_ = in.read_doubles(group + "/pending_gt");
-    {
-      const auto offsets = in.read_doubles(group + "/heat_share_offsets");
-      const auto cells = in.read_doubles(group + "/heat_share_cells");
-      const auto returned = in.read_doubles(group + "/heat_returned");
-      heat_share_.offsets.assign(offsets.begin(), offsets.end());
-      heat_share_.cells.assign(cells.begin(), cells.end());
-      heat_share_.weights = in.read_doubles(group + "/heat_share");
-      if (heat_share_.offsets.empty() || returned.size() != 2 || heat_share_.cells.size() != heat_share_.weights.size())
-        throw InputError(SourceLocation{in.path(), 0, 0}, "'" + group + "/heat_share' is malformed");
-      heat_returned_ = returned[0];
-      heat_unreturned_ = returned[1];
-    }
+    linearised_.restore(in, group);
     const auto tot = in.read_doubles(group + "/totals");
     if (tot.size() != 4) throw InputError(SourceLocation{in.path(), 0, 0}, "'" + group + "/totals' is malformed");
     time_ = tot[0];
@@ -1003,8 +974,8 @@ class PorousZone final : public Component {
     os << mesh_->n_cells() << " cells, pressure drop " << pressure_drop() << " Pa, heat from the "
        << "particles " << heat_received_ << " J as they computed it, " << heat_into_gas_
        << " J as the gas took it (the linearised exchange at the gas's new temperature), the difference "
-       << heat_returned_ << " J handed back to the particles";
-    if (heat_unreturned_ != 0.0) os << " and " << heat_unreturned_ << " J not (no particles port to hand it back by)";
+       << linearised_.returned() << " J handed back to the particles";
+    if (linearised_.unreturned() != 0.0) os << " and " << linearised_.unreturned() << " J not (no particles port to hand it back by)";
     if (mass_received_ != 0.0 && !mixture_) os << ", mass received (not transported) " << mass_received_ << " kg";
     std::ostringstream stages;
     stages.precision(3);
@@ -1299,53 +1270,6 @@ class PorousZone final : public Component {
     return props;
   }
 
-  // The exchange the zone takes implicitly, Q/interval - G (T - T*), books in each cell
-  // the heat the particles computed (Q, with the gas at T*) and the linearised part
-  // G (T* - T) at the gas's temperature of each step. That part is handed back to the
-  // particles of the cell in the share of their conductances w_pc G_p / G_c, through the
-  // particles port (ParticlesData::external_heat), so that the gas and the particles book
-  // the same heat: the gas is the fast side (it reaches the particles' temperature within
-  // an interval where the particles barely change), so the correction goes to the slow
-  // side, explicitly, where it is stable.
-  void set_heat_shares(const coupling::ParticleCellWeights& w, std::span<const double> conductance) {
-    heat_share_.clear();
-    if (!heat_slot_) return;
-    const std::size_t n = std::min(heat_slot_->size(), w.particles());
-    for (std::size_t p = 0; p < n; ++p) {
-      for (long k = w.offsets[p]; k < w.offsets[p + 1]; ++k) {
-        heat_share_.cells.push_back(w.cells[k]);
-        heat_share_.weights.push_back(w.weights[k] * conductance[p]);
-      }
-      heat_share_.offsets.push_back(static_cast<long>(heat_share_.cells.size()));
-    }
-  }
-  void book_linearised_heat(double dt) {
-    if (pending_conductance_.empty()) return;
-    const std::size_t nc = pending_conductance_.size();
-    if (linearised_heat_.size() != nc) linearised_heat_.assign(nc, 0.0);
-    for (std::size_t c = 0; c < nc; ++c)
-      linearised_heat_[c] += (pending_gt_[c] - pending_conductance_[c] * T_->cells()[c]) * dt;
-  }
-  void return_linearised_heat() {
-    if (linearised_heat_.empty()) return;
-    double returned = 0.0;
-    if (heat_slot_ && heat_share_.particles() > 0) {
-      auto& slot = *heat_slot_;
-      for (std::size_t p = 0; p < heat_share_.particles() && p < slot.size(); ++p) {
-        double q = 0.0;
-        for (long k = heat_share_.offsets[p]; k < heat_share_.offsets[p + 1]; ++k) {
-          const auto c = static_cast<std::size_t>(heat_share_.cells[k]);
-          if (pending_conductance_[c] > 0.0) q -= heat_share_.weights[k] / pending_conductance_[c] * linearised_heat_[c];
-        }
-        slot[p] += q;
-        returned += q;
-      }
-    }
-    heat_returned_ += returned;
-    heat_unreturned_ += -sum(linearised_heat_) - returned;
-    std::fill(linearised_heat_.begin(), linearised_heat_.end(), 0.0);
-  }
-
   // The particles' sources go with the weights of the porosity when the particles are the
   // ones coupled (same number, in the same order), else each to the cell holding it.
   const coupling::ParticleCellWeights& source_weights(const SourcesData& s) {
@@ -1624,11 +1548,10 @@ class PorousZone final : public Component {
   fluid::FlowResiduals last_;
   std::vector<Vec3> positions_, velocities_;
   std::vector<Vec3> u_superficial_, u_seen_;  // eps u and u from the face fluxes, per cell
-  std::vector<double> pending_heat_, pending_conductance_, pending_gt_;
-  std::shared_ptr<std::vector<double>> heat_slot_;  // of the last particles exchange
-  coupling::ParticleCellWeights heat_share_;         // w_pc G_p of the particles of the slot
-  std::vector<double> linearised_heat_;              // J per cell this interval: sum over steps of G (T* - T) dt
-  double heat_returned_ = 0.0, heat_unreturned_ = 0.0;  // J since the start
+  std::vector<double> pending_heat_;
+  // The particles' heat taken implicitly at the gas's temperature, the linearised part
+  // handed back to them (coupling/linearised_heat.hpp).
+  coupling::LinearisedHeat linearised_;
   double heat_received_ = 0.0, heat_into_gas_ = 0.0, mass_received_ = 0.0;
   double seconds_[kStages] = {};  // wall time per coupling stage (the run log; not state)
   double heat_deposited_ = 0.0;   // the particles' heat as the cells received it

@@ -1,0 +1,71 @@
+// The particles' heat taken implicitly by a fluid of cells (a CFD zone, the plug flow of a
+// drum): the particles computed their heat Q_p with the fluid at T*_p and give their
+// surface conductance G_p (flowsheet/port.hpp SourcesData::conductance, fluid_temperature);
+// the fluid takes the rate Q/interval - G_c (T_c - T*_c) per cell at its own temperature
+// T_c, with G_c = sum_p w_pc G_p and (G T*)_c = sum_p w_pc G_p T*_p, so that a cell cannot
+// give more heat than it has (explicitly, particles in a slow gas would cool it below their
+// own temperature within one interval). The linearised part G_c (T*_c - T_c) dt, booked by
+// the fluid at every step, goes back to the particles of the cell in the share of their
+// conductances w_pc G_p / G_c through ParticlesData::external_heat, so that fluid and
+// particles book the same heat: the fluid is the fast side, so the correction goes to the
+// slow side, explicitly, where it is stable. Used by cfd/porous_zone and reactors/rotary_drum;
+// nothing for the user to write (the particles give their conductances by themselves).
+#pragma once
+
+#include <memory>
+#include <span>
+#include <vector>
+
+#include "core/state_archive.hpp"
+#include "coupling/void_fraction.hpp"
+
+namespace xdem::coupling {
+
+class LinearisedHeat {
+ public:
+  // The heat slot of the last particles exchange (null: nothing goes back).
+  void set_slot(std::shared_ptr<std::vector<double>> slot) { slot_ = std::move(slot); }
+  const std::shared_ptr<std::vector<double>>& slot() const { return slot_; }
+
+  // A sources message that gives conductances (same size as its heat): G_c and (G T*)_c
+  // of `cells` cells with the particles' weights `w`, and each particle's share. Without
+  // them the last ones stay (the repeat of an exchange after a restart).
+  void receive(const ParticleCellWeights& w, std::span<const double> conductance,
+               std::span<const double> fluid_temperature, std::size_t cells);
+  bool pending() const { return !conductance_.empty(); }
+  const std::vector<double>& conductance() const { return conductance_; }  // W/K per cell
+  const std::vector<double>& gt() const { return gt_; }                    // W per cell, (G T*)_c
+
+  // Books G_c (T*_c - T_c) dt for a step with the fluid at T (per cell).
+  void book(std::span<const double> T, double dt);
+  // J per cell booked since the last give_back(), and their sum.
+  const std::vector<double>& booked() const { return booked_; }
+  double booked_total() const;
+  // Hands the booked heat back to the particles of the slot (minus: what the fluid took
+  // beyond Q is taken from them) and clears it.
+  void give_back();
+  // The pending conductances of the interval are used up.
+  void clear_pending() {
+    conductance_.clear();
+    gt_.clear();
+  }
+
+  double returned() const { return returned_; }      // J handed back since the start
+  double unreturned() const { return unreturned_; }  // J booked that no particle took back
+
+  // State for a checkpoint (the pending conductances, the shares, the tallies) as the
+  // datasets `group`/pending_conductance, pending_gt, heat_share_offsets, heat_share_cells,
+  // heat_share and heat_returned; restore() throws InputError located at the archive.
+  void save(StateWriter& out, const std::string& group) const;
+  void restore(const StateReader& in, const std::string& group);
+
+ private:
+  std::shared_ptr<std::vector<double>> slot_;
+  std::vector<double> conductance_, gt_;
+  ParticleCellWeights shares_;  // w_pc G_p of the particles of the slot
+  std::vector<double> booked_;  // J per cell: sum over steps of G (T* - T) dt
+  double returned_ = 0.0, unreturned_ = 0.0;
+  void set_shares(const ParticleCellWeights& w, std::span<const double> conductance);
+};
+
+}  // namespace xdem::coupling
