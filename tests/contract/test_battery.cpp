@@ -210,6 +210,14 @@ const std::map<std::string, Balance> kBalances{
         for (const char* e : {"balance_W", "balance_O", "balance_H"})
           for (double b : r.probe(e)) CHECK(std::abs(b) < 1e-9);
       }}},
+    {"reactors/rotary_drum",
+     {"water and energy: the vapour the gas gained (with what waits for the next interval) is what the particles "
+      "released, to 1e-12 relative, and outlet enthalpy = inlet + particles' heat - wall loss, to 1e-10, at every row",
+      [](const Run& r) {
+        REQUIRE(r.probe("water_received").back() > 0);
+        for (double b : r.probe("water_balance")) CHECK(std::abs(b) < 1e-12);
+        for (double b : r.probe("energy_balance")) CHECK(std::abs(b) < 1e-10);
+      }}},
     {"melting/enthalpy",
      {"energy: the process's balance in run.log (solid enthalpy change = heat in + sources - melt enthalpy out) "
       "below 1e-9 relative; mass: solid left + melted = initial solid, and the stream received the melt, every row",

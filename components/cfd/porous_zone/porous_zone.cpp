@@ -15,6 +15,7 @@
 #include "coupling/linearised_heat.hpp"
 #include "coupling/particle_fluid_exchange.hpp"
 #include "flowsheet/component.hpp"
+#include "flowsheet/gas_composition.hpp"
 #include "fluid/boundary_conditions.hpp"
 #include "fluid/mesh_input.hpp"
 #include "fluid/polymesh_io.hpp"
@@ -91,28 +92,6 @@ std::shared_ptr<Schema> fluid_schema() {
               "the thermo module at each cell's temperature, pressure and composition)")
       .positive();
   return s;
-}
-
-// Mole fractions of a gas, {species: fraction}: each in [0, 1], summing to 1 within 1e-6
-// (a composition that does not is a typing error, not something to normalise away), and,
-// with `valid`, only those species.
-std::map<std::string, double> read_mole_fractions(const Config& node, const std::vector<std::string>* valid) {
-  if (!node.is_map() || node.keys().empty())
-    node.fail("a composition is a map of mole fractions, e.g. {N2: 0.79, O2: 0.21}");
-  std::map<std::string, double> x;
-  double sum = 0.0;
-  for (const auto& key : node.keys()) {
-    if (valid && std::find(valid->begin(), valid->end(), key) == valid->end())
-      throw InputError(node.key_location(key), "the zone does not carry species '" + key +
-                                                   "' (its species are those of fluid.composition); " + suggest(key, *valid));
-    const double v = node[key].number();
-    if (!(v >= 0.0 && v <= 1.0)) node[key].fail("a mole fraction lies in [0, 1], not " + io::format_double(v));
-    x[key] = v;
-    sum += v;
-  }
-  if (std::abs(sum - 1.0) > 1e-6)
-    node.fail("the mole fractions sum to " + io::format_double(sum) + ", not 1");
-  return x;
 }
 
 constexpr const char* kConstantNoSpecies =
@@ -265,7 +244,7 @@ class PorousZone final : public Component {
       if (fp.given("density") || fp.given("viscosity"))
         fp.fail("name", "give either a fluid 'name' or constant 'density' and 'viscosity', not both");
       std::map<std::string, double> composition;
-      if (fp.given("composition")) composition = read_mole_fractions(fp.node("composition"), nullptr);
+      if (fp.given("composition")) composition = read_mole_fractions(fp.node("composition"), nullptr, "the zone");
       try {
         model_ = thermo::make_fluid(*ctx.species, fp.string("name"), composition,
                                     fp.location(composition.empty() ? "name" : "composition"));
@@ -347,7 +326,7 @@ class PorousZone final : public Component {
           b.fail("composition", kConstantNoSpecies);
         }
         const auto valid = mixture_->species_names();
-        s.composition = read_mole_fractions(b.node("composition"), &valid);
+        s.composition = read_mole_fractions(b.node("composition"), &valid, "the zone");
       }
       if (s.kind == BoundaryKind::Empty) patch_types[name] = "empty";
       if (s.kind == BoundaryKind::Wall) patch_types[name] = "wall";

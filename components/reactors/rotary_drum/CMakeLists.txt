@@ -1,0 +1,1 @@
+xdem_add_plugin(xdem_reactors_rotary_drum SOURCES rotary_drum.cpp REGISTER register_reactors_rotary_drum LIBS xdem_coupling xdem_io xdem_dem)
