@@ -19,6 +19,8 @@
 #include "flowsheet/component.hpp"
 #include "flowsheet/flowsheet.hpp"
 #include "flowsheet/simulation.hpp"
+#include "particle/process.hpp"
+#include "processes/drying/thermal/thermal_drying.hpp"
 #include "io/checkpoint.hpp"
 #include "support/checkpoint_state.hpp"
 
@@ -56,6 +58,7 @@ void register_all_once() {
   plugins::register_particles_bed();
   plugins::register_particles_single();
   plugins::register_fluid_uniform_stream();
+  if (!particle::process_registry().contains("drying/thermal")) plugins::register_drying_thermal();
   component_registry().add("test/levitator", "writes the weight of each particle, upwards, into the force slot",
                            std::make_shared<Schema>(),
                            [](const Parameters& p, const BuildContext& c) { return std::make_unique<Levitator>(p, c); },
@@ -190,5 +193,66 @@ TEST_CASE("bed interiors with inflow and outflow restart bit for bit", "[couplin
   const auto a = testing::checkpoint_state(full->out / "checkpoint_0.3s.h5");
   const auto b = testing::checkpoint_state(again->out / "checkpoint_0.3s.h5");
   REQUIRE(a.count("components/bed/interior/heat") == 1);
+  testing::check_identical(a, b);
+}
+
+// Wet wood chips fed into hot nitrogen fall through a discharge plane: the bed's statistics
+// of a process probe over the particles in it (mean_, std_, min_, max_, sum_) and over the
+// product at its discharge (product_...). Every chip starts with the same water W0, so
+// water + evaporated = count W0 in the bed and = discharged W0 in the product, to
+// round-off; the product has dried; and a restart continues the product's tally bit for bit.
+const char* kWetChips = R"(flowsheet: chips
+time: {end: 0.3 s, coupling: 0.01 s}
+components:
+  gas: {type: fluid/uniform_stream, fluid: nitrogen, temperature: 800 K, velocity: [0, 0, 1 m/s]}
+  bed:
+    type: particles/bed
+    time_step: 1e-5 s
+    gravity: [0, 0, -9.81 m/s2]
+    domain: {min: [-20 mm, -20 mm, -60 mm], max: [20 mm, 20 mm, 20 mm]}
+    discharge: [{point: [0, 0, -30 mm], normal: [0, 0, -1]}]
+    materials: {wood: {density: 600 kg/m3, youngs_modulus: 5 MPa, poisson_ratio: 0.3, restitution: 0.3, friction: 0.3,
+                       conductivity: 0.2 W/(m K), heat_capacity: 1500 J/(kg K)}}
+    insertion:
+      - {type: inflow, region: {min: [-10 mm, -10 mm, 0], max: [10 mm, 10 mm, 10 mm]}, rate: 400 1/s, every: 100,
+         diameter: 2 mm, material: wood, velocity: [0, 0, -0.5 m/s], temperature: 390 K, seed: 3}
+    thermal: {temperature: 390 K, every: 100, interior: {cells: 4, processes: [{type: drying/thermal, moisture: 40 %}]},
+              heat_transfer: {correlation: ranz_marshall}}
+connections:
+  - {from: gas.fluid, to: bed.surroundings}
+  - {from: bed.sources, to: gas.sources}
+outputs:
+  - {type: checkpoint, every: 0.15 s}
+)";
+
+TEST_CASE("bed statistics of the interiors' probes, in the bed and in the discharged product", "[coupling][bed]") {
+  auto full = run("chips_full", kWetChips);
+  const auto& bed = full->flowsheet.component("bed");
+  const double count = bed.probe("count"), discharged = bed.probe("discharged");
+  INFO("in the bed " << count << ", discharged " << discharged);
+  REQUIRE(count >= 10);  // 120 fed, 20 in the bed and 100 discharged at the end
+  REQUIRE(discharged >= 50);
+  const double W0 = (bed.probe("sum_water_mass") + bed.probe("sum_evaporated_mass")) / count;
+  CHECK(W0 > 0.0);
+  CHECK(bed.probe("product_sum_water_mass") + bed.probe("product_sum_evaporated_mass") ==
+        Approx(discharged * W0).epsilon(1e-12));
+  CHECK(bed.probe("product_mean_water_mass") * discharged == Approx(bed.probe("product_sum_water_mass")).epsilon(1e-12));
+  // The chips of different ages have dried by different amounts; the product most.
+  CHECK(bed.probe("min_moisture") < bed.probe("mean_moisture"));
+  CHECK(bed.probe("mean_moisture") < bed.probe("max_moisture"));
+  CHECK(bed.probe("max_moisture") <= 0.4);
+  CHECK(bed.probe("std_moisture") > 0.0);
+  CHECK(bed.probe("product_max_moisture") < 0.4);
+  CHECK(bed.probe("product_min_moisture") <= bed.probe("product_mean_moisture"));
+  CHECK(bed.probe("product_mean_moisture") < bed.probe("mean_moisture"));
+  // A restart from the mid-run checkpoint continues the product's tally bit for bit.
+  const fs::path saved = fs::temp_directory_path() / ("xdem_ports_chips_" + std::to_string(::getpid()) + ".h5");
+  fs::copy_file(full->out / "checkpoint_0.15s.h5", saved, fs::copy_options::overwrite_existing);
+  auto again = run("chips_restarted", kWetChips, saved.string());
+  fs::remove(saved);
+  CHECK(again->flowsheet.component("bed").probe("product_mean_moisture") == bed.probe("product_mean_moisture"));
+  const auto a = testing::checkpoint_state(full->out / "checkpoint_0.3s.h5");
+  const auto b = testing::checkpoint_state(again->out / "checkpoint_0.3s.h5");
+  REQUIRE(a.count("components/bed/product/moisture") == 1);
   testing::check_identical(a, b);
 }

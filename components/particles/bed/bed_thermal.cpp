@@ -198,11 +198,13 @@ void BedThermal::keep_departed_sources(const std::vector<std::size_t>& order) {
         where = it->position.array();
         found = true;
       }
-    // Or discharged through the outlet of a continuous run.
+    // Or discharged through the outlet of a continuous run: the product, whose interiors'
+    // probes (residual moisture ...) are tallied as they leave.
     for (auto it = system_.discharged().rbegin(); !found && it != system_.discharged().rend(); ++it)
       if (static_cast<double>(it->id) == ids[k]) {
         where = it->position.array();
         found = true;
+        tally_product(k);
       }
     const std::size_t j = departed_.size();
     departed_positions_.push_back(where);
@@ -211,6 +213,49 @@ void BedThermal::keep_departed_sources(const std::vector<std::size_t>& order) {
     departed_.add_heat(j, pending.heat[k]);
     for (const auto& [species, m] : pending.mass) departed_.add_mass(species, j, m[k]);
   }
+}
+
+// The statistics of the process probes over particles: of those in the bed now, and of
+// the product (every particle discharged so far, at its discharge).
+namespace {
+constexpr const char* kStatistics[] = {"mean", "std", "min", "max", "sum"};
+}
+
+void BedThermal::ProbeStatistics::add(double v) {
+  ++count;
+  sum += v;
+  sum_squares += v * v;
+  min = count == 1 ? v : std::min(min, v);
+  max = count == 1 ? v : std::max(max, v);
+}
+
+double BedThermal::ProbeStatistics::value(const std::string& statistic) const {
+  if (count == 0) return 0.0;
+  const double n = static_cast<double>(count), mean = sum / n;
+  if (statistic == "mean") return mean;
+  if (statistic == "std") return std::sqrt(std::max(0.0, sum_squares / n - mean * mean));
+  if (statistic == "min") return min;
+  if (statistic == "max") return max;
+  return sum;
+}
+
+void BedThermal::tally_product(std::size_t k) {
+  for (const auto& proc : interior_->processes())
+    for (const auto& pq : proc->probes()) product_[pq.name].add(proc->probe(pq.name, k));
+}
+
+// "mean_moisture" -> {"mean", "moisture"}, for a process probe's name; nullopt otherwise.
+std::optional<std::pair<std::string, std::string>> BedThermal::statistic_of(const std::string& q) const {
+  if (!interior_) return std::nullopt;
+  for (const char* stat : kStatistics) {
+    const std::string pre = std::string(stat) + "_";
+    if (q.rfind(pre, 0) != 0) continue;
+    const std::string name = q.substr(pre.size());
+    for (const auto& proc : interior_->processes())
+      for (const auto& pq : proc->probes())
+        if (pq.name == name) return std::make_pair(std::string(stat), name);
+  }
+  return std::nullopt;
 }
 
 // Newcomers (slot -1) get interiors; interiors of particles that left are dropped; the
@@ -422,6 +467,21 @@ std::optional<double> BedThermal::probe(const std::string& q) const {
                             "the probe heat_from_fluid needs resolved interiors (thermal: {interior: ...})");
     return heat_from_fluid_;
   }
+  if (q.rfind("product_", 0) == 0)
+    if (const auto st = statistic_of(q.substr(8))) {
+      const auto it = product_.find(st->second);
+      return it == product_.end() ? 0.0 : it->second.value(st->first);
+    }
+  if (const auto st = statistic_of(q)) {
+    // Over the particles in the bed now (their interiors in the store's order after a sync;
+    // the probe reads each interior by its slot).
+    ProbeStatistics now;
+    for (const auto& proc : interior_->processes())
+      for (const auto& pq : proc->probes())
+        if (pq.name == st->second)
+          for (std::size_t i = 0; i < ps.size(); ++i) now.add(proc->probe(pq.name, slot_of(i)));
+    return now.value(st->first);
+  }
   if (interior_)
     for (const auto& proc : interior_->processes())
       for (const auto& pq : proc->probes())
@@ -437,7 +497,17 @@ std::vector<flowsheet::ProbeQuantity> BedThermal::process_probes() const {
   std::vector<flowsheet::ProbeQuantity> out;
   if (interior_)
     for (const auto& proc : interior_->processes())
-      for (const auto& q : proc->probes()) out.push_back({q.name, q.unit, q.doc + " (particle 0)"});
+      for (const auto& q : proc->probes()) {
+        out.push_back({q.name, q.unit, q.doc + " (particle 0)"});
+        const std::pair<const char*, const char*> stats[] = {
+            {"mean", "mean over the particles in the bed"}, {"std", "standard deviation over the particles in the bed"},
+            {"min", "smallest in the bed"}, {"max", "largest in the bed"}, {"sum", "sum over the particles in the bed"}};
+        for (const auto& [stat, what] : stats) {
+          out.push_back({std::string(stat) + "_" + q.name, q.unit, q.doc + ": " + what});
+          out.push_back({"product_" + std::string(stat) + "_" + q.name, q.unit,
+                         q.doc + ": the same over the particles discharged so far, at their discharge"});
+        }
+      }
   return out;
 }
 
@@ -471,6 +541,9 @@ void BedThermal::save(StateWriter& out, const std::string& group) const {
   out.write(group + "/fluid_heat_ids", ids);
   out.write(group + "/fluid_heat", joules);
   out.write(group + "/fluid_heat_totals", std::vector<double>{fluid_heat_added_, fluid_heat_departed_});
+  for (const auto& [name, st] : product_)
+    out.write(group + "/product/" + name,
+              std::vector<double>{static_cast<double>(st.count), st.sum, st.sum_squares, st.min, st.max});
 }
 
 void BedThermal::restore(const StateReader& in, const std::string& group) {
@@ -492,6 +565,12 @@ void BedThermal::restore(const StateReader& in, const std::string& group) {
   for (std::size_t j = 0; j < ids.size(); ++j) fluid_heat_[static_cast<std::int64_t>(ids[j])] = joules[j];
   fluid_heat_added_ = totals[0];
   fluid_heat_departed_ = totals[1];
+  product_.clear();
+  if (!in.has(group + "/product")) return;  // none before a particle was discharged
+  for (const auto& [name, v] : in.read_doubles_under(group + "/product")) {
+    if (v.size() != 5) throw InputError(SourceLocation{in.path(), 0, 0}, "'" + group + "/product/" + name + "' is malformed");
+    product_[name] = ProbeStatistics{static_cast<std::size_t>(v[0]), v[1], v[2], v[3], v[4]};
+  }
 }
 
 std::vector<std::string> BedThermal::summary() const {

@@ -22,6 +22,7 @@
 #include <optional>
 #include <span>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/particle_amounts.hpp"
@@ -83,6 +84,14 @@ class BedThermal {
  private:
   void set_up_interior(std::size_t i, std::size_t k);
   void keep_departed_sources(const std::vector<std::size_t>& order);
+  struct ProbeStatistics {
+    std::size_t count = 0;
+    double sum = 0.0, sum_squares = 0.0, min = 0.0, max = 0.0;
+    void add(double v);
+    double value(const std::string& statistic) const;  // mean, std, min, max or sum (0 without values)
+  };
+  void tally_product(std::size_t slot);
+  std::optional<std::pair<std::string, std::string>> statistic_of(const std::string& q) const;
   void sync_interiors();
   void copy_interior_outputs();
   void set_interior_surroundings();
@@ -110,6 +119,7 @@ class BedThermal {
   std::vector<flowsheet::FluidSample> samples_;
   double heat_from_fluid_ = 0.0;  // J the fluid gave the particles' surfaces since the start
   std::map<std::int64_t, double> fluid_heat_;  // J by particle id, for the next interior update
+  std::map<std::string, ProbeStatistics> product_;  // process probes of the discharged particles
   double fluid_heat_added_ = 0.0, fluid_heat_departed_ = 0.0;  // J since the start
 };
 
