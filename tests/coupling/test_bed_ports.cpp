@@ -23,6 +23,7 @@
 #include "processes/drying/thermal/thermal_drying.hpp"
 #include "io/checkpoint.hpp"
 #include "support/checkpoint_state.hpp"
+#include "support/scratch.hpp"
 
 using namespace xdem;
 using namespace xdem::flowsheet;
@@ -201,32 +202,25 @@ TEST_CASE("bed interiors with inflow and outflow restart bit for bit", "[couplin
 // product at its discharge (product_...). Every chip starts with the same water W0, so
 // water + evaporated = count W0 in the bed and = discharged W0 in the product, to
 // round-off; the product has dried; and a restart continues the product's tally bit for bit.
-const char* kWetChips = R"(flowsheet: chips
-time: {end: 0.3 s, coupling: 0.01 s}
-components:
-  gas: {type: fluid/uniform_stream, fluid: nitrogen, temperature: 800 K, velocity: [0, 0, 1 m/s]}
-  bed:
-    type: particles/bed
-    time_step: 1e-5 s
-    gravity: [0, 0, -9.81 m/s2]
-    domain: {min: [-20 mm, -20 mm, -60 mm], max: [20 mm, 20 mm, 20 mm]}
-    discharge: [{point: [0, 0, -30 mm], normal: [0, 0, -1]}]
-    materials: {wood: {density: 600 kg/m3, youngs_modulus: 5 MPa, poisson_ratio: 0.3, restitution: 0.3, friction: 0.3,
-                       conductivity: 0.2 W/(m K), heat_capacity: 1500 J/(kg K)}}
-    insertion:
-      - {type: inflow, region: {min: [-10 mm, -10 mm, 0], max: [10 mm, 10 mm, 10 mm]}, rate: 400 1/s, every: 100,
-         diameter: 2 mm, material: wood, velocity: [0, 0, -0.5 m/s], temperature: 390 K, seed: 3}
-    thermal: {temperature: 390 K, every: 100, interior: {cells: 4, processes: [{type: drying/thermal, moisture: 40 %}]},
-              heat_transfer: {correlation: ranz_marshall}}
-connections:
-  - {from: gas.fluid, to: bed.surroundings}
-  - {from: bed.sources, to: gas.sources}
-outputs:
-  - {type: checkpoint, every: 0.15 s}
-)";
+// kInflow with wet wood chips, a discharge plane and a mid-run checkpoint.
+std::string wet_chips() {
+  std::string y = kInflow;
+  auto replace = [&](const std::string& from, const std::string& to) { y = testing::replaced(y, from, to); };
+  replace("flowsheet: inflow", "flowsheet: chips");
+  replace("    materials: {glass: {density: 2500 kg/m3, youngs_modulus: 5 MPa, poisson_ratio: 0.45, restitution: 0.5, friction: 0.5,\n"
+          "                        heat_capacity: 800 J/(kg K), conductivity: 1 W/(m K)}}",
+          "    discharge: [{point: [0, 0, -30 mm], normal: [0, 0, -1]}]\n"
+          "    materials: {wood: {density: 600 kg/m3, youngs_modulus: 5 MPa, poisson_ratio: 0.3, restitution: 0.3, friction: 0.3,\n"
+          "                       conductivity: 0.2 W/(m K), heat_capacity: 1500 J/(kg K)}}");
+  replace("diameter: 2 mm, material: glass, velocity: [0, 0, -0.5 m/s], temperature: 300 K",
+          "diameter: 2 mm, material: wood, velocity: [0, 0, -0.5 m/s], temperature: 390 K");
+  replace("thermal: {temperature: 300 K, every: 100, interior: {cells: 4},",
+          "thermal: {temperature: 390 K, every: 100, interior: {cells: 4, processes: [{type: drying/thermal, moisture: 40 %}]},");
+  return y + "outputs:\n  - {type: checkpoint, every: 0.15 s}\n";
+}
 
 TEST_CASE("bed statistics of the interiors' probes, in the bed and in the discharged product", "[coupling][bed]") {
-  auto full = run("chips_full", kWetChips);
+  auto full = run("chips_full", wet_chips());
   const auto& bed = full->flowsheet.component("bed");
   const double count = bed.probe("count"), discharged = bed.probe("discharged");
   INFO("in the bed " << count << ", discharged " << discharged);
@@ -248,7 +242,7 @@ TEST_CASE("bed statistics of the interiors' probes, in the bed and in the discha
   // A restart from the mid-run checkpoint continues the product's tally bit for bit.
   const fs::path saved = fs::temp_directory_path() / ("xdem_ports_chips_" + std::to_string(::getpid()) + ".h5");
   fs::copy_file(full->out / "checkpoint_0.15s.h5", saved, fs::copy_options::overwrite_existing);
-  auto again = run("chips_restarted", kWetChips, saved.string());
+  auto again = run("chips_restarted", wet_chips(), saved.string());
   fs::remove(saved);
   CHECK(again->flowsheet.component("bed").probe("product_mean_moisture") == bed.probe("product_mean_moisture"));
   const auto a = testing::checkpoint_state(full->out / "checkpoint_0.3s.h5");
