@@ -8,6 +8,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -239,6 +240,11 @@ TEST_CASE("bed statistics of the interiors' probes, in the bed and in the discha
   CHECK(bed.probe("product_max_moisture") < 0.4);
   CHECK(bed.probe("product_min_moisture") <= bed.probe("product_mean_moisture"));
   CHECK(bed.probe("product_mean_moisture") < bed.probe("mean_moisture"));
+  // ... and a flowsheet's probe output may name them (the bed offers them by name).
+  std::vector<std::string> offered;
+  for (const auto& q : bed.extra_probes()) offered.push_back(q.name);
+  for (const char* name : {"moisture", "mean_moisture", "std_moisture", "sum_drying_rate", "product_mean_moisture"})
+    CHECK(std::find(offered.begin(), offered.end(), name) != offered.end());
   // A restart from the mid-run checkpoint continues the product's tally bit for bit.
   const fs::path saved = fs::temp_directory_path() / ("xdem_ports_chips_" + std::to_string(::getpid()) + ".h5");
   fs::copy_file(full->out / "checkpoint_0.15s.h5", saved, fs::copy_options::overwrite_existing);

@@ -386,6 +386,7 @@ class ParticleBed final : public Component {
 
   std::vector<ProbeQuantity> extra_probes() const override {
     std::vector<ProbeQuantity> out;
+    if (thermal_) out = thermal_->process_probes();
     for (const auto& pr : profiles_) {
       out.push_back({pr.name + "_first_minimum", "1", "profile " + pr.name + ": the lowest porosity within one diameter of the wall"});
       out.push_back({pr.name + "_first_minimum_z", "1",
