@@ -21,12 +21,16 @@ using namespace xdem;
 using namespace xdem::flowsheet;
 namespace fs = std::filesystem;
 
-TEST_CASE("cfd/porous_zone species: the particles' surroundings carry their cell's mole fractions", "[cfd][species]") {
-  plugins::register_cfd_porous_zone();
-  const std::string id = std::to_string(::getpid());
+namespace {
+
+// Dry air entering a duct of humid air for 0.5 s, with the zone's scalar_convection scheme;
+// the loaded flowsheet after its run.
+Flowsheet run_front(const std::string& scheme) {
+  if (!component_registry().contains("cfd/porous_zone")) plugins::register_cfd_porous_zone();
+  const std::string id = std::to_string(::getpid()) + "_" + scheme;
   const fs::path file = fs::temp_directory_path() / ("xdem_zone_surroundings_" + id + ".yaml");
   const fs::path out = fs::temp_directory_path() / ("xdem_zone_surroundings_" + id);
-  std::ofstream(file) << R"(flowsheet: front
+  std::ofstream(file) << std::string(R"(flowsheet: front
 time: {end: 0.5 s, coupling: 0.5 s}
 components:
   duct:
@@ -44,7 +48,7 @@ components:
       ymax: {type: symmetry}
       zmin: {type: symmetry}
       zmax: {type: symmetry}
-)";
+)") + "    scalar_convection: " + scheme + "\n";
   Flowsheet flowsheet = Flowsheet::load(file.string());
   fs::remove(file);
   {
@@ -52,6 +56,13 @@ components:
     sim.run();
   }
   fs::remove_all(out);
+  return flowsheet;
+}
+
+}  // namespace
+
+TEST_CASE("cfd/porous_zone species: the particles' surroundings carry their cell's mole fractions", "[cfd][species]") {
+  Flowsheet flowsheet = run_front("van_leer");
   Component& zone = flowsheet.component("duct");
   const auto data = std::dynamic_pointer_cast<const SurroundingsData>(zone.publish("surroundings"));
   REQUIRE(data);
@@ -98,4 +109,28 @@ components:
   for (int k = 0; k < 3; ++k) CHECK(xinside[k] == Approx(xa[k]).epsilon(1e-12));
   CHECK(inside[0].density == Approx(a[0].density).epsilon(1e-12));
   CHECK(inside[0].porosity == Approx(1.0).epsilon(1e-12));
+}
+
+TEST_CASE("cfd/porous_zone: the species front is sharper with a TVD limiter than upwind", "[cfd][species]") {
+  // The cells (of 1 cm) in which the front stands half-way, 0.1 < theta < 0.9 with theta
+  // the dry share (x_H2O from 0.05 to 0): van Leer keeps it within fewer cells than upwind
+  // (measured: 4 against 9).
+  auto width = [](Flowsheet flowsheet) {
+    const auto data = std::dynamic_pointer_cast<const SurroundingsData>(flowsheet.component("duct").publish("surroundings"));
+    std::vector<Position> at;
+    for (int i = 0; i < 30; ++i) at.push_back({0.005 + 0.01 * i, 0.025, 0.025});
+    std::vector<FluidSample> samples(at.size());
+    std::vector<double> x(at.size() * 3);
+    data->sample(at, {}, samples, x);
+    int cells = 0;
+    for (std::size_t i = 0; i < at.size(); ++i) {
+      const double theta = 1.0 - x[3 * i] / 0.05;
+      cells += theta > 0.1 && theta < 0.9;
+    }
+    return cells;
+  };
+  const int tvd = width(run_front("van_leer")), upwind = width(run_front("upwind"));
+  INFO("front over " << tvd << " cells (van Leer), " << upwind << " (upwind)");
+  CHECK(tvd >= 1);
+  CHECK(tvd < upwind);
 }

@@ -430,6 +430,7 @@ class PorousZone final : public Component {
     fs.momentum_solver = solver_settings(solvers.nested("momentum"));
     fs.max_iterations = p.integer("max_iterations");
     fs.convection = p.string("convection");
+    scalar_convection_ = p.string("scalar_convection");
     steady_ = p.string("mode") == "steady";
     step_ = p.quantity("time_step");
     flow_ = std::make_unique<fluid::FlowSolver>(*mesh_, *U_, *P_, fs);
@@ -453,7 +454,7 @@ class PorousZone final : public Component {
     }
     if (energy_on_) {
       // A TVD scheme keeps the temperature within its bounds (no new extrema).
-      energy_ = std::make_unique<fluid::ScalarTransport>(flow_->geometry(), *T_, "van_leer");
+      energy_ = std::make_unique<fluid::ScalarTransport>(flow_->geometry(), *T_, scalar_convection_);
     }
     setup_species_equations();
     update_properties();
@@ -1267,7 +1268,7 @@ class PorousZone final : public Component {
         continue;
       }
       // A TVD scheme keeps the fractions within [0, 1] (no new extrema).
-      species_eq_.push_back(std::make_unique<fluid::ScalarTransport>(flow_->geometry(), *Y_[k], "van_leer"));
+      species_eq_.push_back(std::make_unique<fluid::ScalarTransport>(flow_->geometry(), *Y_[k], scalar_convection_));
       species_eq_.back()->mass_source().assign(static_cast<std::size_t>(mesh_->n_cells()), 0.0);
     }
   }
@@ -1625,6 +1626,7 @@ class PorousZone final : public Component {
   std::vector<Vec3> positions_, velocities_;
   std::vector<Vec3> u_superficial_, u_seen_;  // eps u and u from the face fluxes, per cell
   std::vector<double> pending_heat_, pending_conductance_, pending_gt_;
+  std::string scalar_convection_ = "van_leer";     // of T and the species
   std::shared_ptr<std::vector<double>> heat_slot_;  // of the last particles exchange
   coupling::ParticleCellWeights heat_share_;         // w_pc G_p of the particles of the slot
   std::vector<double> linearised_heat_;              // J per cell this interval: sum over steps of G (T* - T) dt
@@ -1676,8 +1678,11 @@ void register_cfd_porous_zone() {
             "steady: SIMPLE to convergence at every coupling time; transient: PISO with time_step")
       .defaults("steady");
   s->quantity("time_step", "s", "fluid time step in transient mode").defaults("1 ms").positive();
-  s->choice("convection", {"upwind", "linear_upwind", "van_leer", "minmod", "linear"}, "convection scheme")
+  s->choice("convection", {"upwind", "linear_upwind", "van_leer", "minmod", "linear"}, "convection scheme of the momentum")
       .defaults("linear_upwind");
+  s->choice("scalar_convection", {"van_leer", "minmod", "upwind"},
+            "convection scheme of the temperature and the species (bounded: a TVD limiter, or upwind)")
+      .defaults("van_leer");
   s->quantity("relaxation_velocity", "1", "SIMPLE under-relaxation of the velocity").defaults("0.7").positive().max(1.0);
   s->quantity("relaxation_pressure", "1", "SIMPLE under-relaxation of the pressure").defaults("0.3").positive().max(1.0);
   s->quantity("tolerance_velocity", "1", "normalised momentum residual at which SIMPLE stops").defaults("1e-6").positive();
@@ -1694,7 +1699,8 @@ void register_cfd_porous_zone() {
   std::vector<PortSpec> ports{
       {"surroundings", PortKind::Surroundings, Direction::Out, false,
        {{"temperature", "K", false}, {"pressure", "Pa", false}, {"velocity", "m/s", false}},
-       "the fluid state of the cell around each position (with species: the cell's mole fractions)"},
+       "the fluid state around each particle: the cells its sphere overlaps, with the void fraction's weights (with "
+       "species: their mole fractions)"},
       {"particles", PortKind::Particles, Direction::In, false, {{"position", "m", false}},
        "the particles of a bed: porosity per cell, drag and pressure forces written back"},
       {"sources", PortKind::Sources, Direction::In, false, {{"heat", "J", true}, {"mass", "kg", true}},
