@@ -59,4 +59,11 @@ std::string suggest(const std::string& name, const std::vector<std::string>& can
   return out + "valid: " + join(quoted, ", ");
 }
 
+bool is_lower_identifier(const std::string& n) {
+  if (n.empty() || !std::islower(static_cast<unsigned char>(n[0]))) return false;
+  return std::all_of(n.begin(), n.end(), [](char c) {
+    return std::islower(static_cast<unsigned char>(c)) || std::isdigit(static_cast<unsigned char>(c)) || c == '_';
+  });
+}
+
 }  // namespace xdem

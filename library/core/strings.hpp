@@ -18,4 +18,8 @@ std::string suggest(const std::string& name, const std::vector<std::string>& can
 
 std::string join(const std::vector<std::string>& items, const std::string& sep);
 
+// Whether `name` is lower_case_with_underscores: a lower-case letter, then lower-case
+// letters, digits and '_' (the names of flowsheets, components and profiles).
+bool is_lower_identifier(const std::string& name);
+
 }  // namespace xdem

@@ -76,13 +76,6 @@ std::shared_ptr<Schema> top_schema() {
   return s;
 }
 
-bool valid_name(const std::string& n) {
-  if (n.empty() || !std::islower(static_cast<unsigned char>(n[0]))) return false;
-  return std::all_of(n.begin(), n.end(), [](char c) {
-    return std::islower(static_cast<unsigned char>(c)) || std::isdigit(static_cast<unsigned char>(c)) || c == '_';
-  });
-}
-
 std::string seconds(double t) {
   std::ostringstream os;
   os << std::setprecision(6) << t << " s";
@@ -135,7 +128,7 @@ Flowsheet Flowsheet::load(const std::string& path, const std::vector<std::string
   fs.file_ = path;
   flatten(root.raw(), "", fs.parameters_);
   fs.name_ = top.string("flowsheet");
-  if (!valid_name(fs.name_)) top.fail("flowsheet", "flowsheet name '" + fs.name_ + "' must be lower_case_with_underscores");
+  if (!is_lower_identifier(fs.name_)) top.fail("flowsheet", "flowsheet name '" + fs.name_ + "' must be lower_case_with_underscores");
   fs.description_ = top.has("description") ? top.string("description") : "";
 
   // --- time
@@ -156,7 +149,7 @@ Flowsheet Flowsheet::load(const std::string& path, const std::vector<std::string
   Config comps = top.node("components");
   const auto& registry = component_registry();
   for (const auto& cname : comps.keys()) {  // Config has rejected duplicate names
-    if (!valid_name(cname))
+    if (!is_lower_identifier(cname))
       throw InputError(comps.key_location(cname),
                        "component name '" + cname + "' must be lower_case_with_underscores (it is used in port and probe paths)");
     Config node = comps[cname];

@@ -681,7 +681,7 @@ class ParticleBed final : public Component {
     if (!node.is_map() || node.keys().empty())
       node.fail("'profiles' maps names to profiles: {wall: {type: radial_porosity, point: [...], radius: ..., ...}}");
     for (const auto& key : node.keys()) {
-      if (!valid_probe_name(key))
+      if (!is_lower_identifier(key))
         node[key].fail("a profile name is lower case letters, digits and '_', starting with a letter: '" + key + "'");
       const Parameters q(profile_schema(), node[key]);
       Profile pr;
@@ -698,13 +698,6 @@ class ParticleBed final : public Component {
       pr.diameter = q.quantity("diameter");
       profiles_.push_back(pr);
     }
-  }
-
-  static bool valid_probe_name(const std::string& n) {
-    if (n.empty() || !std::islower(static_cast<unsigned char>(n[0]))) return false;
-    return std::all_of(n.begin(), n.end(), [](char c) {
-      return std::islower(static_cast<unsigned char>(c)) || std::isdigit(static_cast<unsigned char>(c)) || c == '_';
-    });
   }
 
   const dem::RadialProfile& profile_now(const Profile& pr) const {
