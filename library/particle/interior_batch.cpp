@@ -9,19 +9,21 @@
 #include "core/schema.hpp"
 #include "core/strings.hpp"
 #include "thermo/condensed_phase.hpp"
+#include "thermo/fluid.hpp"
 
 namespace xdem::particle {
 
 InteriorBatch::InteriorBatch(Shape shape, std::size_t cells, std::size_t particles, const thermo::CondensedPhase& material,
                              HeatConductionOptions options)
-    : heat_(shape, cells, particles, std::move(options)), state_(cells, particles), material_(&material) {
+    : heat_(shape, cells, particles, std::move(options)), state_(cells, particles), solids_(state_, heat_, material),
+      material_(&material) {
   base_ = [mat = material_](const double* T, std::size_t n, double* rho_cp, double* k) {
     mat->density_curve().evaluate(T, n, rho_cp);
     mat->cp_curve().multiply(T, n, rho_cp);
     mat->conductivity_curve().evaluate(T, n, k);
   };
   heat_.set_property_evaluator([this](const double* T, std::size_t n, double* rho_cp, double* k) {
-    base_(T, n, rho_cp, k);
+    solids_.properties(T, n, rho_cp, k, base_);
     for (const auto& proc : processes_) proc->adjust_properties(T, n, rho_cp, k);
   });
   resize_buffers();
@@ -46,7 +48,7 @@ void InteriorBatch::use_constant_properties() {
 
 ProcessBuildContext InteriorBatch::build_context(const ProcessResources& r) {
   return ProcessBuildContext{r.component, heat_.size(), heat_.cells(), heat_.shape(), material_, r.species, r.condensed,
-                             &heat_, &state_};
+                             &heat_, &state_, &solids_};
 }
 
 Process& InteriorBatch::add_process(const Config& node, const ProcessResources& resources) {
@@ -97,6 +99,7 @@ void InteriorBatch::step(double t, double dt) {
   std::fill(heat_.heat_source().begin(), heat_.heat_source().end(), 0.0);
   if (sources_) sources_(t, dt, heat_.heat_source());
   released_.reset(n);
+  refresh_gas_conductivity();
   if (processes_.empty()) {
     heat_.step(dt);
   } else {
@@ -118,6 +121,22 @@ void InteriorBatch::step(double t, double dt) {
       into[p] += m[p];
       mass_released_total_ += m[p];
     }
+  }
+}
+
+// The pore gas of a frame (solid_store.hpp) is the surroundings' fluid at its temperature
+// and pressure; a particle without surroundings keeps the value it had.
+void InteriorBatch::refresh_gas_conductivity() {
+  if (!solids_.needs_gas_conductivity() || !environment_.fluid) return;
+  const auto k = solids_.gas_conductivity();
+  const std::size_t n = std::min(k.size(), environment_.temperature.size());
+  for (std::size_t p = 0; p < n; ++p) {
+    // the transport properties of a mixture are costly: reuse them while the state repeats
+    const double T = environment_.temperature[p];
+    const double pressure = p < environment_.pressure.size() ? environment_.pressure[p] : 1e5;
+    if (environment_.fluid != gas_memo_.fluid || T != gas_memo_.T || pressure != gas_memo_.p)
+      gas_memo_ = {environment_.fluid, T, pressure, environment_.fluid->properties(T, pressure).conductivity};
+    k[p] = gas_memo_.k;
   }
 }
 
@@ -169,6 +188,42 @@ std::vector<std::pair<std::string, std::vector<double>>> InteriorBatch::save() c
   return out;
 }
 
+// Checkpoints written before the solid store named each species' column after its process
+// ("drying/thermal/moisture", "pyrolysis/single_rate/wood", "char/oxidation_gasification/char"
+// and its gas conductivity "k_gas"): such a field restores into the store's column when it
+// is the only one of its kind; the ash of a char process, kept implicitly then, is its
+// initial density (a cell's ash never changed).
+void InteriorBatch::add_legacy_solids(std::vector<std::pair<std::string, std::vector<double>>>& fields,
+                                      std::size_t particles) const {
+  auto has = [&](const std::string& name) {
+    return std::any_of(fields.begin(), fields.end(), [&](const auto& f) { return f.first == name; });
+  };
+  auto legacy = [&](const std::string& suffix) -> const std::vector<double>* {
+    const std::vector<double>* found = nullptr;
+    for (const auto& [name, v] : fields) {
+      if (name.rfind("solid/", 0) == 0 || name.size() <= suffix.size() ||
+          name.compare(name.size() - suffix.size(), suffix.size(), suffix) != 0)
+        continue;
+      if (found) return nullptr;  // two candidates: which one is not known
+      found = &v;
+    }
+    return found;
+  };
+  std::vector<std::pair<std::string, std::vector<double>>> added;
+  for (std::size_t s = 0; s < solids_.species_count(); ++s) {
+    const SolidSpecies& sp = solids_.species(s);
+    const std::string name = "solid/" + sp.name;
+    if (has(name)) continue;
+    const std::vector<double>* old = legacy(sp.name == "water" ? "/moisture" : "/" + sp.name);
+    if (old) added.emplace_back(name, *old);
+    else if (sp.name == "ash" && solids_.declared_by(s) == "char/oxidation_gasification")
+      added.emplace_back(name, std::vector<double>(particles * heat_.cells(), sp.initial));
+  }
+  if (solids_.needs_gas_conductivity() && !has("solid/gas_conductivity"))
+    if (const auto* old = legacy("/k_gas")) added.emplace_back("solid/gas_conductivity", *old);
+  for (auto& f : added) fields.push_back(std::move(f));
+}
+
 void InteriorBatch::restore(const std::vector<std::pair<std::string, std::vector<double>>>& saved) {
   auto find = [&](const std::string& name) -> const std::vector<double>& {
     for (const auto& [n, v] : saved)
@@ -180,6 +235,7 @@ void InteriorBatch::restore(const std::vector<std::pair<std::string, std::vector
   std::vector<std::pair<std::string, std::vector<double>>> fields;
   for (const auto& [name, v] : saved)
     if (name.rfind("state/", 0) == 0) fields.emplace_back(name.substr(6), v);
+  add_legacy_solids(fields, n);
   state_.restore(n, fields);
   pending_.heat = find("pending_heat");
   pending_.mass.clear();

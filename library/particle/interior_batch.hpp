@@ -2,9 +2,10 @@
 // each with the 1D transient energy equation of its interior (seed paper, "Governing
 // Equations for the Particle"; heat_conduction.hpp) and the processes of the batch
 // (process.hpp), stepped in the one sequence every component and test rig uses:
-//   properties   the material's rho cp and k (or a host's own base, e.g. a packed bed's
-//                solid fraction), then each process's adjust_properties(), for the whole
-//                batch per Picard iterate;
+//   properties   the solid store's rho cp and k (solid_store.hpp: the species the
+//                processes declared, or the material's, or a host's own base, e.g. a
+//                packed bed's solid fraction, while no frame species is declared), then
+//                each process's adjust_properties(), for the whole batch per Picard iterate;
 //   boundary     the surroundings per particle (set_surroundings(): fluid temperature,
 //                pressure, relative speed, heat transfer coefficient, radiation
 //                temperature) into the surface condition Tbc;
@@ -14,7 +15,8 @@
 //   sources      per particle: heat given to the fluid (what the processes carried out
 //                minus what entered through the surface) and mass per species, summed
 //                until the host takes them (take_sources()).
-// The per-particle state of processes lives in state() (interior_state.hpp), so that
+// The solid species of the cells live in solids() and the other per-particle state of
+// processes in state() (interior_state.hpp; the store's columns are fields of it), so that
 // particles can come (append), go and be re-sorted (select) with all they carry. Used by
 // particles/single, particles/bed (`thermal: {interior: ...}`), reactors/packed_bed and the
 // process tests. The YAML is the component's:
@@ -32,6 +34,7 @@
 #include "particle/heat_conduction.hpp"
 #include "particle/interior_state.hpp"
 #include "particle/process.hpp"
+#include "particle/solid_store.hpp"
 
 namespace xdem {
 class Config;
@@ -84,6 +87,8 @@ class InteriorBatch {
   const HeatConductionBatch& heat() const { return heat_; }
   InteriorState& state() { return state_; }
   const InteriorState& state() const { return state_; }
+  SolidStore& solids() { return solids_; }
+  const SolidStore& solids() const { return solids_; }
   const thermo::CondensedPhase& material() const { return *material_; }
   const std::vector<std::unique_ptr<Process>>& processes() const { return processes_; }
 
@@ -132,9 +137,12 @@ class InteriorBatch {
  private:
   void check_follows(const char* what) const;
   void resize_buffers();
+  void refresh_gas_conductivity();
+  void add_legacy_solids(std::vector<std::pair<std::string, std::vector<double>>>& fields, std::size_t particles) const;
 
   HeatConductionBatch heat_;
   InteriorState state_;
+  SolidStore solids_;
   const thermo::CondensedPhase* material_;
   std::vector<std::unique_ptr<Process>> processes_;
   BaseProperties base_;
@@ -143,6 +151,10 @@ class InteriorBatch {
   ReleasedSources released_;
   InteriorSources pending_;
   double heat_in_total_ = 0.0, heat_released_total_ = 0.0, mass_released_total_ = 0.0;
+  struct GasMemo {
+    const thermo::Fluid* fluid = nullptr;
+    double T = 0.0, p = 0.0, k = 0.0;
+  } gas_memo_;
 };
 
 }  // namespace xdem::particle

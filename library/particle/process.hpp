@@ -3,8 +3,10 @@
 // name (`melting/enthalpy`, `drying/thermal`); a particle component lists the processes of
 // its particles and drives them around each implicit heat step of its batch
 // (heat_conduction.hpp). Processes act on the WHOLE batch in one call (no per-cell virtual
-// calls). Their per-particle state (per cell or per particle) lives in the host's
-// InteriorState (interior_state.hpp): declared once at construction through
+// calls). The solid species of the cells (water, wood, char ...) live in the host's one
+// SolidStore (solid_store.hpp), where every process finds the same column for a name and
+// which combines the cells' rho cp, k and porosity; their other per-particle state (per
+// cell or per particle) lives in the host's InteriorState (interior_state.hpp): declared once at construction through
 // ProcessBuildContext::state, read through its id at every hook (the arrays move when
 // particles come, go or are re-sorted), a particle not seen before set up at its first
 // hook; such a process says so with follows_particles(). What a process keeps of its own
@@ -12,7 +14,8 @@
 // reactors/packed_bed) it checkpoints through save_state()/restore_state(); while that is
 // per-particle state (follows_particles() false) its host refuses append() and select(). Scratch sized to the batch at each hook is the process's own. The
 // hooks, in the order the host calls them every step:
-//   adjust_properties()  rho*cp and k of each cell (e.g. moisture adds water's heat capacity)
+//   adjust_properties()  rho*cp and k of each cell beyond what the solid store combines
+//                        (e.g. melting's latent heat, a packed bed's oxides)
 //   before_heat_step()   volumetric sources Q' added into heat.heat_source() [W/m3]
 //   (the host solves the heat step)
 //   after_heat_step()    phase change and conversion on the new temperatures (e.g. cells
@@ -32,6 +35,7 @@
 #include "core/particle_amounts.hpp"
 #include "particle/heat_conduction.hpp"
 #include "particle/interior_state.hpp"
+#include "particle/solid_store.hpp"
 
 namespace xdem::thermo {
 class CondensedPhase;
@@ -126,6 +130,7 @@ struct ProcessBuildContext {
   const thermo::CondensedPhaseDatabase* condensed = nullptr;
   HeatConductionBatch* heat = nullptr;  // to read initial temperatures, radii
   InteriorState* state = nullptr;       // where the process declares its per-particle state
+  SolidStore* solids = nullptr;         // the cells' solid species (water, wood, char ...), shared by the processes
 };
 
 // What a process type declares beside its schema: the probes it offers.

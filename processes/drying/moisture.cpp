@@ -65,9 +65,9 @@ std::vector<particle::ProcessProbe> MoistureProcess::common_probes() {
 
 MoistureProcess::MoistureProcess(const Parameters& p, const particle::ProcessBuildContext& ctx, std::string type)
     : type_(std::move(type)), component_(ctx.component), solid_(ctx.material), heat_(ctx.heat),
-      cells_(ctx.cells), state_(ctx.state) {
-  if (!ctx.material || !ctx.heat || !ctx.condensed || !ctx.species || !ctx.state)
-    throw std::logic_error(type_ + ": build context lacks material, heat batch, state or thermo data");
+      cells_(ctx.cells), state_(ctx.state), solids_(ctx.solids) {
+  if (!ctx.material || !ctx.heat || !ctx.condensed || !ctx.species || !ctx.state || !ctx.solids)
+    throw std::logic_error(type_ + ": build context lacks material, heat batch, state, solid store or thermo data");
   const thermo::CondensedPhase* liquid = ctx.condensed->find("water");
   if (!liquid)
     p.node().fail(type_ + " needs the condensed phase 'water' in " + ctx.condensed->file() + " for liquid water");
@@ -89,7 +89,7 @@ MoistureProcess::MoistureProcess(const Parameters& p, const particle::ProcessBui
   w0_ = basis_ == MoistureBasis::Wet ? rho_s * input_fraction_ / (1.0 - input_fraction_) : rho_s * input_fraction_;
   using particle::StateExtent;
   const std::string prefix = type_ + "/";
-  ids_.moisture = state_->add(prefix + "moisture", StateExtent::Cell, 1, w0_);
+  water_id_ = solids_->declare({"water", liquid, particle::SolidKind::Pore, w0_, 0.0, k_per_moisture_}, type_, p.node());
   ids_.evaporated = state_->add(prefix + "evaporated", StateExtent::Particle);
   ids_.condensed = state_->add(prefix + "condensed", StateExtent::Particle);
   ids_.rate = state_->add(prefix + "rate", StateExtent::Particle);
@@ -136,20 +136,19 @@ double MoistureProcess::cell_volume(std::size_t particle, std::size_t cell) cons
   return particle::angle_factor(heat_->shape()) * heat_->grid().cell_volume(cell, heat_->radius()[particle]);
 }
 
-double MoistureProcess::heat_capacity(double T, double w) const {
-  return solid_->density(T) * solid_->cp(T) + w * water_.cp_liquid(T);
+double MoistureProcess::heat_capacity(std::size_t j, double T, double w) const {
+  return solids_->frame_heat_capacity(j, T, T) + w * water_.cp_liquid(T);
 }
 
-double MoistureProcess::temperature_after(double T, double w_after, double dE) const {
+double MoistureProcess::temperature_after(std::size_t j, double T, double w_after, double dE) const {
   if (dE == 0.0) return T;
-  const double rho_s = solid_->density(T);
-  const double hs0 = solid_->enthalpy(T), hl0 = water_.liquid().enthalpy(T);
-  double x = T + dE / heat_capacity(T, w_after);
+  const double hl0 = water_.liquid().enthalpy(T);
+  double x = T + dE / heat_capacity(j, T, w_after);
   if (!(x > 1.0)) x = 1.0;
   // Newton on a strictly increasing function (cp > 0): converges from the linear estimate.
   for (int it = 0; it < 60; ++it) {
-    const double f = rho_s * (solid_->enthalpy(x) - hs0) + w_after * (water_.liquid().enthalpy(x) - hl0) - dE;
-    const double df = rho_s * solid_->cp(x) + w_after * water_.cp_liquid(x);
+    const double f = solids_->frame_enthalpy_change(j, T, x) + w_after * (water_.liquid().enthalpy(x) - hl0) - dE;
+    const double df = solids_->frame_heat_capacity(j, T, x) + w_after * water_.cp_liquid(x);
     double step = f / df;
     if (x - step < 1.0) step = 0.5 * (x - 1.0);
     x -= step;
@@ -158,16 +157,8 @@ double MoistureProcess::temperature_after(double T, double w_after, double dE) c
   return x;
 }
 
-void MoistureProcess::adjust_properties(const double* T, std::size_t count, double* rho_cp, double* k) const {
-  const double ck = k_per_moisture_;
-  const auto moisture = field(ids_.moisture);
-  water_.liquid().cp_curve().add_weighted(T, count, moisture.data(), rho_cp);
-  if (ck == 0.0) return;  // k + 0 w is k
-  for (std::size_t j = 0; j < count; ++j) k[j] += ck * moisture[j];
-}
-
 void MoistureProcess::begin_update(const particle::ProcessContext& ctx, double) {
-  now_ = {field(ids_.moisture), field(ids_.evaporated), field(ids_.condensed), field(ids_.vapour_enthalpy)};
+  now_ = {solids_->density(water_id_), field(ids_.evaporated), field(ids_.condensed), field(ids_.vapour_enthalpy)};
   const auto q = ctx.heat.surface_heat();
   auto heat_in = field(ids_.heat_in);
   for (std::size_t p = 0; p < q.size(); ++p) heat_in[p] += q[p];
@@ -199,16 +190,16 @@ void MoistureProcess::fail(const particle::ProcessContext& ctx, const std::strin
 }
 
 double MoistureProcess::water_mass(std::size_t particle) const {
-  const auto w = field(ids_.moisture);
-  double m = 0.0;
-  for (std::size_t i = 0; i < cells_; ++i) m += w[particle * cells_ + i] * cell_volume(particle, i);
-  return m;
+  return solids_->mass(water_id_, particle);
 }
 
 double MoistureProcess::dry_mass(std::size_t particle) const {
   const auto T = heat_->temperature();
   double m = 0.0;
-  for (std::size_t i = 0; i < cells_; ++i) m += solid_->density(T[particle * cells_ + i]) * cell_volume(particle, i);
+  for (std::size_t i = 0; i < cells_; ++i) {
+    const std::size_t j = particle * cells_ + i;
+    m += solids_->frame_density(j, T[j]) * cell_volume(particle, i);
+  }
   return m;
 }
 
@@ -220,11 +211,11 @@ double MoistureProcess::moisture_fraction(std::size_t particle) const {
 
 double MoistureProcess::particle_enthalpy(std::size_t p) const {
   const auto T = heat_->temperature();
-  const auto w = field(ids_.moisture);
+  const auto w = solids_->density(water_id_);
   double H = 0.0;
   for (std::size_t i = 0; i < cells_; ++i) {
     const std::size_t j = p * cells_ + i;
-    H += cell_volume(p, i) * (solid_->density(T[j]) * solid_->enthalpy(T[j]) + w[j] * water_.liquid().enthalpy(T[j]));
+    H += cell_volume(p, i) * (solids_->frame_enthalpy(j, T[j]) + w[j] * water_.liquid().enthalpy(T[j]));
   }
   return H;
 }

@@ -1,9 +1,12 @@
 // Liquid water held inside the cells of particles, the part every drying law shares: the
-// per-cell moisture state w [kg of water per m3 of particle], its heat capacity added to
-// the cell's (rho cp)_eff = rho_s cp_s(T) + w cp_l(T) of the seed's energy equation
-// (eq:energyyy), an optional rise of the conductivity with moisture, k_eff = k_s + c_k w
+// moisture w [kg of water per m3 of particle] is the species "water" of the host's solid
+// store (particle/solid_store.hpp, pore content), so that the store adds its heat capacity
+// to the cell's (rho cp)_eff = (rho cp)_solid + w cp_l(T) of the seed's energy equation
+// (eq:energyyy) and an optional rise of the conductivity with moisture, k_eff = k_s + c_k w
 // (Wood Handbook, FPL-GTR-190 (2010), eq. 4-7: k = G (0.1941 + 0.4064 M) + 0.01864 W/(m K),
-// so c_k = 0.4064e-3 W m2/(K kg) for wood), and the energy bookkeeping of the phase change.
+// so c_k = 0.4064e-3 W m2/(K kg) for wood); the dry solid is the store's frame (the particle
+// material, or the wood and char of a pyrolysis process on the same particle). This part
+// keeps the energy bookkeeping of the phase change.
 // Enthalpies come from the thermo data, on one basis: liquid water is the condensed phase
 // `water` (its sensible enthalpy plus its formation enthalpy, -285.83 kJ/mol) and vapour the
 // NASA-7 species `H2O` (formation included, -241.83 kJ/mol), so the latent heat
@@ -13,7 +16,7 @@
 // ideal-gas vapour neglecting the real-gas departure at saturation). A cell update that
 // moves water between liquid and vapour conserves sum over cells of
 // V (rho_s h_s(T) + w h_l(T)) plus the enthalpy of the vapour released, exactly for a
-// solid of temperature-independent density. The moisture is given as a mass fraction on
+// solid of temperature-independent density (rho_s h_s: the store's frame). The moisture is given as a mass fraction on
 // a wet basis (water / (water + dry solid), the usual basis for fuels; default) or a dry
 // basis (water / dry solid):
 //
@@ -75,10 +78,10 @@ struct EnergyBalance {
   double residual() const { return heat_in - (enthalpy_now - enthalpy_start) - vapour_enthalpy; }
 };
 
-// Base of the drying laws: declares w per cell and the per-particle accumulators in the
-// host's state (particle/interior_state.hpp, fields "<type>/moisture", ".../evaporated",
-// ...), so that they follow the particles through append and select and are checkpointed
-// by the host. A particle appended later starts with the input moisture w0 (the field's
+// Base of the drying laws: declares the species "water" in the host's solid store and the
+// per-particle accumulators in the host's state (particle/interior_state.hpp, fields
+// "<type>/evaporated", ...), so that they follow the particles through append and select
+// and are checkpointed by the host. A particle appended later starts with the input moisture w0 (the field's
 // initial value) and empty books; its starting enthalpy is taken at the first step it
 // takes (before_heat_step()), after the host has set its temperature.
 class MoistureProcess : public particle::Process {
@@ -87,7 +90,6 @@ class MoistureProcess : public particle::Process {
   static void declare_parameters(Schema& s);
   static std::vector<particle::ProcessProbe> common_probes();
 
-  void adjust_properties(const double* T, std::size_t count, double* rho_cp, double* k) const override;
   std::vector<particle::ProcessProbe> probes() const override { return common_probes(); }
   double probe(const std::string& quantity, std::size_t particle) const override;
   std::vector<std::pair<std::string, std::vector<double>>> particle_fields() const override;
@@ -97,7 +99,7 @@ class MoistureProcess : public particle::Process {
   bool follows_particles() const override { return true; }
 
   // kg/m3 per cell, laid out like the heat batch (p * cells + i).
-  std::span<const double> moisture() const { return state_->values(ids_.moisture); }
+  std::span<const double> moisture() const { return solids_->density(water_id_); }
   double water_mass(std::size_t particle) const;
   double dry_mass(std::size_t particle) const;
   double moisture_fraction(std::size_t particle) const;  // on the input basis
@@ -116,11 +118,12 @@ class MoistureProcess : public particle::Process {
 
   // Volume of cell i of particle p [m3, or per unit length/area of a cylinder/plate].
   double cell_volume(std::size_t particle, std::size_t cell) const;
-  // (rho cp) of a cell with moisture w at T, J/(m3 K).
-  double heat_capacity(double T, double w) const;
-  // The temperature T' with rho_s (h_s(T') - h_s(T)) + w_after (h_l(T') - h_l(T)) = dE
-  // [J/m3], rho_s at T: a cell that gains dE at constant water content w_after.
-  double temperature_after(double T, double w_after, double dE) const;
+  // (rho cp) of cell j (p * cells + i) with moisture w at T, J/(m3 K).
+  double heat_capacity(std::size_t j, double T, double w) const;
+  // The temperature T' of cell j with rho_s (h_s(T') - h_s(T)) + w_after (h_l(T') - h_l(T))
+  // = dE [J/m3], rho_s the store's frame (the material's at T): a cell that gains dE at
+  // constant water content w_after.
+  double temperature_after(std::size_t j, double T, double w_after, double dE) const;
   // Liquid -> vapour (mass > 0) or vapour -> liquid (mass < 0) of particle p at T, kg.
   void record_vapour(particle::ProcessContext& ctx, std::size_t particle, double mass, double T);
   [[noreturn]] void fail(const particle::ProcessContext& ctx, const std::string& quantity, std::size_t particle,
@@ -134,13 +137,15 @@ class MoistureProcess : public particle::Process {
   double input_fraction_ = 0.0, w0_ = 0.0, k_per_moisture_ = 0.0;
   std::size_t cells_ = 0;
 
-  // The fields in the host's state: w per cell [kg/m3]; per particle kg evaporated and
+  // The fields in the host's state: per particle kg evaporated and
   // condensed since the start, kg/s over the last step, and the energy books (J: heat in
   // through the surface, enthalpy of the net vapour released, enthalpy at the start, and
   // whether that start has been taken, 0 or 1).
   particle::InteriorState* state_ = nullptr;
+  particle::SolidStore* solids_ = nullptr;
+  particle::SolidStore::Id water_id_ = 0;  // w per cell [kg/m3] in the store
   struct Fields {
-    particle::InteriorState::Id moisture, evaporated, condensed, rate, heat_in, vapour_enthalpy, enthalpy_start, seen;
+    particle::InteriorState::Id evaporated, condensed, rate, heat_in, vapour_enthalpy, enthalpy_start, seen;
   } ids_{};
   // Views of the fields for the hook running now, taken by begin_update(): the arrays move
   // when particles come and go, so they are never used across hooks.

@@ -59,8 +59,8 @@ WoodConversion::WoodConversion(const Parameters& p, const particle::ProcessBuild
       channels_(std::move(channels)),
       cells_(ctx.cells),
       state_(ctx.state) {
-  if (!ctx.material || !ctx.heat || !ctx.state)
-    throw std::logic_error(type_ + ": build context lacks material, heat batch or state");
+  if (!ctx.material || !ctx.heat || !ctx.state || !ctx.solids)
+    throw std::logic_error(type_ + ": build context lacks material, heat batch, state or solid store");
   if (channels_.empty()) throw std::logic_error(type_ + ": no reaction channel");
   for (const auto& c : channels_) {
     double sum = c.char_fraction;
@@ -104,8 +104,17 @@ WoodConversion::WoodConversion(const Parameters& p, const particle::ProcessBuild
   char_phase_ = &ctx.condensed->get(p.string("char_material"), p.location("char_material"));
   using particle::StateExtent;
   const std::string prefix = type_ + "/";
-  ids_.wood = state_->add(prefix + "wood", StateExtent::Cell, 1, rho_w0_);
-  ids_.char_density = state_->add(prefix + "char", StateExtent::Cell);
+  // Wood and char are frame species of the store (particle/solid_store.hpp): the wood fills
+  // the particle at rho_w0, the char at the char its channels form from all of it at the
+  // largest char fraction, so that the char of one channel takes over the volume of the wood
+  // it came from (the conductivity blend of the module header).
+  double char_max = 0.0;
+  for (const auto& c : channels_) char_max = std::max(char_max, c.char_fraction);
+  solids_ = ctx.solids;
+  wood_id_ = solids_->declare({"wood", solid_, particle::SolidKind::Frame, rho_w0_, rho_w0_, 0.0}, type_, p.node());
+  char_id_ = solids_->declare(
+      {"char", char_phase_, particle::SolidKind::Frame, 0.0, char_max > 0.0 ? char_max * rho_w0_ : rho_w0_, 0.0}, type_,
+      p.node());
   // a channel to char alone releases nothing: the field still needs a value per particle
   ids_.released = state_->add(prefix + "released", StateExtent::Particle, std::max<std::size_t>(products_.size(), 1));
   ids_.rate = state_->add(prefix + "rate", StateExtent::Particle);
@@ -129,22 +138,9 @@ double WoodConversion::total_rate_constant(double T) const {
   return K;
 }
 
-void WoodConversion::adjust_properties(const double* T, std::size_t count, double* rho_cp, double* k) const {
-  // The host filled in the particle material (the wood) at its own density; replace that
-  // share by the wood and char the cell holds now. Additive, so the order of the processes
-  // does not matter (drying adds its water the same way).
-  const auto wood = field(ids_.wood), char_density = field(ids_.char_density);
-  for (std::size_t j = 0; j < count; ++j) {
-    const double Tj = T[j], w = wood[j], c = char_density[j];
-    rho_cp[j] += (w - solid_->density(Tj)) * solid_->cp(Tj) + c * char_phase_->cp(Tj);
-    const double eta = 1.0 - w / rho_w0_;  // conversion of the cell
-    if (eta != 0.0) k[j] += eta * (char_phase_->conductivity(Tj) - solid_->conductivity(Tj));
-  }
-}
-
 void WoodConversion::after_heat_step(particle::ProcessContext& ctx, double dt) {
   auto T = ctx.heat.temperature();
-  const auto wood = field(ids_.wood), char_density = field(ids_.char_density), released = field(ids_.released),
+  const auto wood = solids_->density(wood_id_), char_density = solids_->density(char_id_), released = field(ids_.released),
              rate = field(ids_.rate), heat_drawn = field(ids_.heat_drawn);
   const std::size_t np = products_.size(), nc = channels_.size(), stride = std::max<std::size_t>(np, 1);
   std::vector<double> step_products(np, 0.0);
@@ -198,19 +194,9 @@ void WoodConversion::after_heat_step(particle::ProcessContext& ctx, double dt) {
   if (changed) ctx.heat.update_outputs();
 }
 
-double WoodConversion::wood_mass(std::size_t particle) const {
-  const auto wood = field(ids_.wood);
-  double m = 0.0;
-  for (std::size_t i = 0; i < cells_; ++i) m += wood[particle * cells_ + i] * cell_volume(particle, i);
-  return m;
-}
+double WoodConversion::wood_mass(std::size_t particle) const { return solids_->mass(wood_id_, particle); }
 
-double WoodConversion::char_mass(std::size_t particle) const {
-  const auto char_density = field(ids_.char_density);
-  double m = 0.0;
-  for (std::size_t i = 0; i < cells_; ++i) m += char_density[particle * cells_ + i] * cell_volume(particle, i);
-  return m;
-}
+double WoodConversion::char_mass(std::size_t particle) const { return solids_->mass(char_id_, particle); }
 
 double WoodConversion::initial_wood_mass(std::size_t particle) const {
   double m = 0.0;

@@ -1,6 +1,8 @@
 // Wood converting to char and volatile products by first-order Arrhenius channels, the part
 // both pyrolysis schemes share: per cell the apparent densities of wood rho_w and char
-// rho_c [kg per m3 of particle], and channels i = 1..n with rate constants
+// rho_c [kg per m3 of particle], the species "wood" and "char" of the host's solid store
+// (particle/solid_store.hpp: the char a char/... process listed after this one burns), and
+// channels i = 1..n with rate constants
 // k_i(T) = A_i exp(-E_i / (R T)), each turning wood into a fixed split of char (fraction
 // c_i) and named volatile products (fractions summing to 1 - c_i):
 //   d rho_w / dt = -(sum_i k_i) rho_w,   d rho_c / dt = sum_i c_i k_i rho_w,
@@ -15,12 +17,14 @@
 // reaction (explicit in the heat of reaction). With dh independent of T the volatiles carry
 // the sensible enthalpy h_w(T) - c h_c(T) per kg of wood decomposed, which makes the cell's
 // energy balance exact: sum V (rho_w h_w + rho_c h_c) falls by dh (wood lost) plus the
-// volatiles' share. The cell's heat capacity and conductivity follow the conversion eta =
-// 1 - rho_w / rho_w0: rho cp = rho_w cp_w(T) + rho_c cp_c(T) (the host's material share
-// replaced, other processes' shares such as moisture kept), k = (1 - eta) k_w + eta k_c,
-// the linear blend of wood and char used by Di Blasi (Combust. Sci. Technol. 90 (1993) 315)
-// and Gronli & Melaaen (Energy & Fuels 14 (2000) 791); the char's cp and k are those of
-// `char_material` (default `char` in data/thermo/condensed.yaml). The initial wood density is the particle material's apparent density at the
+// volatiles' share. The cell's heat capacity and conductivity are the store's (wood and char
+// are its frame species): rho cp = rho_w cp_w(T) + rho_c cp_c(T) (+ moisture's), and k the
+// volume-share blend, wood filling the particle at rho_w0 and char at c_max rho_w0 (c_max the
+// largest char fraction of the channels), so that for one channel k = (1 - eta) k_w +
+// eta k_c with eta = 1 - rho_w / rho_w0, the linear blend of wood and char used by Di Blasi
+// (Combust. Sci. Technol. 90 (1993) 315) and Gronli & Melaaen (Energy & Fuels 14 (2000) 791),
+// and with competing channels the volume of the wood that went to gas holds the pore gas;
+// the char's cp and k are those of `char_material` (default `char` in data/thermo/condensed.yaml). The initial wood density is the particle material's apparent density at the
 // initial temperature (`wood` in data/thermo/condensed.yaml: 500 kg/m3) unless
 // `wood_density` is given; a density above wood's cell-wall density, 1500 kg/m3 (Ragland,
 // Aerts & Baker, Bioresource Technol. 37 (1991) 161), is rejected as a material that is not
@@ -28,14 +32,14 @@
 // volatiles leave through ReleasedSources::mass under the products' names (lumped
 // pseudo-species such as "volatiles", "tar", "pyrolysis_gas", which the thermo database
 // lacks, or species of it). No enthalpy is handed over with them: ReleasedSources::heat is
-// not changed. LIMITATIONS: the radius does not shrink, the char formed is this process's
-// own (a char/... process on the same particle starts from its own char density), moisture
-// is a separate process (drying/...). Probes per particle: wood_mass, char_mass, conversion (1 - wood / initial
+// not changed. LIMITATIONS: the radius does not shrink; moisture is a separate process
+// (drying/..., its water in the same store). Probes per particle: wood_mass, char_mass, conversion (1 - wood / initial
 // wood), mass_loss_rate (kg/s of volatiles over the last step) and <product>_mass (released
-// since the start). The per-cell densities and per-particle books live in the host's state
-// (particle/interior_state.hpp, fields "<type>/wood", ".../char", ...): they follow the
-// particles through append and select and are checkpointed by the host; a particle
-// appended later starts as unconverted wood of the initial wood density, without char.
+// since the start). The per-cell densities (store fields "solid/wood", "solid/char") and
+// per-particle books (fields "<type>/released", ...) live in the host's state
+// (particle/interior_state.hpp): they follow the particles through append and select and
+// are checkpointed by the host; a particle appended later starts as unconverted wood of the
+// initial wood density, without char.
 #pragma once
 
 #include <span>
@@ -63,7 +67,6 @@ class WoodConversion : public particle::Process {
   static void declare_common(Schema& s, const std::string& heat_doc);
   static std::vector<particle::ProcessProbe> probes_for(const std::vector<std::string>& products);
 
-  void adjust_properties(const double* T, std::size_t count, double* rho_cp, double* k) const override;
   void after_heat_step(particle::ProcessContext& ctx, double dt) override;
   std::vector<particle::ProcessProbe> probes() const override { return probes_for(products_); }
   double probe(const std::string& quantity, std::size_t particle) const override;
@@ -71,8 +74,8 @@ class WoodConversion : public particle::Process {
   std::vector<std::string> summary() const override;
   bool follows_particles() const override { return true; }
 
-  std::span<const double> wood() const { return state_->values(ids_.wood); }  // kg/m3 per cell (p * cells + i)
-  std::span<const double> char_density() const { return state_->values(ids_.char_density); }
+  std::span<const double> wood() const { return solids_->density(wood_id_); }  // kg/m3 per cell (p * cells + i)
+  std::span<const double> char_density() const { return solids_->density(char_id_); }
   const std::vector<Channel>& channels() const { return channels_; }
   double initial_wood_density() const { return rho_w0_; }
   double wood_mass(std::size_t particle) const;
@@ -102,12 +105,14 @@ class WoodConversion : public particle::Process {
   double rho_w0_ = 0.0, reaction_heat_ = 0.0;
   std::size_t cells_ = 0;
 
-  // The fields in the host's state: wood and char per cell [kg/m3]; per particle the kg of
-  // each product released since the start, kg/s of volatiles over the last step, and J of
-  // reaction heat drawn since the start.
+  // Wood and char per cell [kg/m3] in the host's solid store; in the host's state per
+  // particle the kg of each product released since the start, kg/s of volatiles over the
+  // last step, and J of reaction heat drawn since the start.
   particle::InteriorState* state_ = nullptr;
+  particle::SolidStore* solids_ = nullptr;
+  particle::SolidStore::Id wood_id_ = 0, char_id_ = 0;
   struct Fields {
-    particle::InteriorState::Id wood, char_density, released, rate, heat_drawn;
+    particle::InteriorState::Id released, rate, heat_drawn;
   } ids_{};
   std::vector<double> scratch_k_;  // per channel
 };

@@ -72,16 +72,27 @@ class CharConversion final : public particle::Process {
         heat_(ctx.heat),
         shape_(ctx.shape),
         cells_(ctx.cells),
-        state_(ctx.state) {
-    if (!ctx.material || !ctx.heat || !ctx.species || !ctx.state)
+        state_(ctx.state),
+        solids_(ctx.solids) {
+    if (!ctx.material || !ctx.heat || !ctx.species || !ctx.state || !ctx.solids)
       throw std::logic_error(std::string(kType) + ": incomplete build context");
-    // A particle material that states its composition must contain carbon.
+    // The char burnt is the store's species `solid` (default "char"): the one a process
+    // listed before formed (pyrolysis), else the particle material itself is the char.
+    const std::string solid = p.string("solid");
+    if (const auto id = solids_->find(solid)) {
+      char_id_ = *id;
+      joined_ = true;
+      material_ = solids_->species(char_id_).phase;
+    } else if (p.given("solid") && solid != ctx.material->name()) {
+      solids_->require(solid, kType, p.node("solid"));  // fails, located, listing what there is
+    }
+    // A char material that states its composition must contain carbon.
     const auto& comp = material_->composition();
     if (!comp.empty() && !comp.count("C")) {
       std::string formula;
       for (const auto& [el, n] : comp) formula += el + (n == 1.0 ? std::string() : format(n));
-      p.fail("type", "the particle material '" + material_->name() + "' (" + formula +
-                         ") contains no carbon: there is no char to convert");
+      p.fail("type", std::string(joined_ ? "the char material '" : "the particle material '") + material_->name() +
+                         "' (" + formula + ") contains no carbon: there is no char to convert");
     }
     // Carbon's molar mass on the species data's element masses (M_CO2 - M_O2), so that the
     // exchanged masses balance the char lost to round-off.
@@ -145,27 +156,36 @@ class CharConversion final : public particle::Process {
           ": no reaction enabled; give oxidation_, co2_ and/or h2o_pre_exponential with its activation_energy");
     shrinking_ = p.string("shrinking") == "constant_density" ? Shrinking::ConstantDensity : Shrinking::None;
 
-    const auto T = heat_->temperature();
-    const double T0 = T.empty() ? 298.15 : T[0];
-    rho_m0_ = material_->density(T0);
-    if (!(rho_m0_ > 0.0) || !std::isfinite(rho_m0_))
-      p.node().fail(std::string(kType) + ": the material '" + material_->name() + "' has density " + format(rho_m0_) +
-                    " kg/m3");
-    rho0_ = p.given("char_density") ? p.quantity("char_density") : rho_m0_;
-    if (rho0_ > rho_m0_ * (1.0 + 1e-12))
-      p.fail("char_density", "char_density " + format(rho0_) + " kg/m3 exceeds the density of the particle material '" +
-                                 material_->name() + "', " + format(rho_m0_) +
-                                 " kg/m3: the char is part of the particle's solid");
-    eps0_ = material_->porosity() ? *material_->porosity() : 0.0;
+    if (joined_) {
+      if (p.given("char_density"))
+        p.fail("char_density", "the char burnt here is the '" + solid + "' that " + solids_->declared_by(char_id_) +
+                                   " forms (starting at " + format(solids_->species(char_id_).initial) +
+                                   " kg/m3); char_density is for a particle whose material is the char");
+    } else {
+      // The particle material is the char: it fills the particle (frame density its own
+      // density); the part of it that is not char (char_density below it) stays as ash.
+      const auto T = heat_->temperature();
+      const double T0 = T.empty() ? 298.15 : T[0];
+      const double rho_m0 = material_->density(T0);
+      if (!(rho_m0 > 0.0) || !std::isfinite(rho_m0))
+        p.node().fail(std::string(kType) + ": the material '" + material_->name() + "' has density " + format(rho_m0) +
+                      " kg/m3");
+      const double rho0 = p.given("char_density") ? p.quantity("char_density") : rho_m0;
+      if (rho0 > rho_m0 * (1.0 + 1e-12))
+        p.fail("char_density", "char_density " + format(rho0) + " kg/m3 exceeds the density of the particle material '" +
+                                   material_->name() + "', " + format(rho_m0) +
+                                   " kg/m3: the char is part of the particle's solid");
+      using particle::SolidKind;
+      char_id_ = solids_->declare({solid, material_, SolidKind::Frame, rho0, rho_m0, 0.0}, kType, p.node());
+      if (rho0 < rho_m0) solids_->declare({"ash", material_, SolidKind::Frame, rho_m0 - rho0, rho_m0, 0.0}, kType, p.node());
+    }
+    if (shrinking_ == Shrinking::ConstantDensity) check_alone(p.node("shrinking"));
     using particle::StateExtent;
     const std::string prefix = std::string(kType) + "/";
-    ids_.char_density = state_->add(prefix + "char", StateExtent::Cell, 1, rho0_);
-    ids_.effective = state_->add(prefix + "effective_char", StateExtent::Cell, 1, rho0_);
     ids_.rate = state_->add(prefix + "rate", StateExtent::Particle);
     ids_.heat_released = state_->add(prefix + "heat_released", StateExtent::Particle);
     ids_.burnt = state_->add(prefix + "burnt", StateExtent::Particle);
     ids_.gone = state_->add(prefix + "gone", StateExtent::Particle);
-    ids_.k_gas = state_->add(prefix + "k_gas", StateExtent::Particle, 1, -1.0);
     ids_.initial_radius = state_->add(prefix + "initial_radius", StateExtent::Particle);
     ids_.initial_mass = state_->add(prefix + "initial_mass", StateExtent::Particle);
     ids_.seen = state_->add(prefix + "seen", StateExtent::Particle);
@@ -199,25 +219,10 @@ class CharConversion final : public particle::Process {
     return h;
   }
 
-  // Burnt carbon reduces the heat capacity of its cell by its own share, and the effective
-  // conductivity follows the parallel (Wiener) model of the porous solid: with the solid
-  // fraction f left of the cell's initial solid, k = f k_solid + (1 - f) k_gas (exact for
-  // the parallel model whatever the initial porosity), k_gas of the surroundings' fluid.
-  // During a step the cell holds the log-mean char of the step (see before_heat_step()).
-  void adjust_properties(const double* T, std::size_t count, double* rho_cp, double* k) const override {
-    // the char the heat batch sees and the gas conductivity, per cell p * cells + i of the
-    // whole batch (the host evaluates the batch in one call)
-    const auto seen = field(ids_.effective), k_gas = field(ids_.k_gas);
-    for (std::size_t j = 0; j < count && j < seen.size(); ++j) {
-      const double removed = rho0_ - seen[j];
-      if (!(removed > 0.0)) continue;
-      rho_cp[j] = std::max(rho_cp[j] - removed * material_->cp(T[j]), 0.0);
-      const double kg = k_gas[j / cells_];
-      if (kg < 0.0) continue;
-      const double f = 1.0 - removed / rho_m0_;
-      k[j] = f * k[j] + (1.0 - f) * kg;
-    }
-  }
+  // Burnt carbon leaves the store's frame: the store (particle/solid_store.hpp) takes the
+  // heat capacity of the char left and the parallel (Wiener) conductivity of the frame and
+  // the pore gas. During a step the store's char column holds the log-mean char of the step
+  // (see before_heat_step()), between steps the char left.
 
   // Conversion over the step at the start-of-step temperatures. A cell keeps c1 = c0
   // exp(-x), x = K dt; the heat of the carbon burnt enters the energy equation of this step
@@ -241,17 +246,11 @@ class CharConversion final : public particle::Process {
     for (auto* v : {&lost_, &kept_, &removed_, &step_heat_, &Ts0_}) v->assign(count, 0.0);
     moles_.assign(count * G, 0.0);
     pending_.assign(count, 0);
-    const auto char_density = field(ids_.char_density), seen = field(ids_.effective), k_gas = field(ids_.k_gas),
-               gone = field(ids_.gone);
+    if (shrinking_ == Shrinking::ConstantDensity) check_alone(ctx);
+    eff_.assign(count * cells_, 0.0);
+    const auto char_density = solids_->density(char_id_), gone = field(ids_.gone);
     for (std::size_t p = 0; p < count; ++p) {
       const double pressure = p < ctx.environment.pressure.size() ? ctx.environment.pressure[p] : kReferencePressure;
-      if (ctx.environment.fluid && p < ctx.environment.temperature.size()) {
-        // the transport properties of a mixture are costly: reuse them while the state repeats
-        const double Tg = ctx.environment.temperature[p];
-        if (ctx.environment.fluid != gas_memo_.fluid || Tg != gas_memo_.T || pressure != gas_memo_.p)
-          gas_memo_ = {ctx.environment.fluid, Tg, pressure, ctx.environment.fluid->properties(Tg, pressure).conductivity};
-        k_gas[p] = gas_memo_.k;
-      }
       pending_[p] = 0;
       if (gone[p] != 0.0) continue;
       faces(heat.radius()[p], w_old_);
@@ -263,7 +262,7 @@ class CharConversion final : public particle::Process {
         const double c = char_density[j];
         const double V = angle * (w_old_[i + 1] - w_old_[i]);
         energy_[i] = 0.0;
-        next_[j] = seen[j] = c;
+        next_[j] = eff_[j] = c;
         T0_[j] = T[j];
         if (c <= 0.0) continue;
         if (!std::isfinite(T[j]) || T[j] <= 0.0)
@@ -282,7 +281,7 @@ class CharConversion final : public particle::Process {
         next_[j] = c - b;
         kept += std::exp(-x) * c * V;
         effective += b / x * V;
-        if (shrinking_ == Shrinking::None) seen[j] = b / x;  // at constant density the radius does it
+        if (shrinking_ == Shrinking::None) char_density[j] = eff_[j] = b / x;  // at constant density the radius does it
         const double nC = b * V / carbon_;  // mol of carbon
         for (std::size_t r = 0; r < reactions_.size(); ++r) {
           const double n = nC * k_[r] / K;
@@ -331,7 +330,7 @@ class CharConversion final : public particle::Process {
     const double angle = particle::angle_factor(shape_);
     const std::size_t G = gases_.size();
     bool changed = false;
-    const auto char_density = field(ids_.char_density), seen = field(ids_.effective), rate = field(ids_.rate),
+    const auto char_density = solids_->density(char_id_), rate = field(ids_.rate),
                heat_released = field(ids_.heat_released), burnt = field(ids_.burnt);
     for (std::size_t p = 0; p < heat.size(); ++p) {
       rate[p] = 0.0;
@@ -342,10 +341,12 @@ class CharConversion final : public particle::Process {
       if (shrinking_ == Shrinking::None) {
         for (std::size_t i = 0; i < cells_; ++i) {
           const std::size_t j = p * cells_ + i;
-          if (seen[j] != next_[j])
-            handover += (seen[j] - next_[j]) * angle * (w_old_[i + 1] - w_old_[i]) *
+          if (eff_[j] != next_[j])
+            handover += (eff_[j] - next_[j]) * angle * (w_old_[i + 1] - w_old_[i]) *
                         (material_->enthalpy(T[j]) - material_->enthalpy(T0_[j]));
-          char_density[j] = seen[j] = next_[j];
+          // the char left; what a process after the heat step added to the column (the char
+          // pyrolysis formed in this step) stays
+          char_density[j] = char_density[j] == eff_[j] ? next_[j] : char_density[j] + (next_[j] - eff_[j]);
         }
       } else {
         // The shell removed now took up heat during the step: rho cp T after - before.
@@ -353,7 +354,6 @@ class CharConversion final : public particle::Process {
         const double removed = shrink(heat, p, kept_[p], w_old_, w_new_, &handover);
         handover -= angle * particle::remap_conservative(w_old_, e0, w_new_, remapped_);
         scale = (removed_[p] + removed) / lost_[p];
-        for (std::size_t i = 0; i < cells_; ++i) seen[p * cells_ + i] = next_[p * cells_ + i] = char_density[p * cells_ + i];
       }
       double released_heat = handover;
       for (std::size_t g = 0; g < G; ++g) {
@@ -458,7 +458,7 @@ class CharConversion final : public particle::Process {
   double shrink(particle::HeatConductionBatch& heat, std::size_t p, double kept, const std::vector<double>& w_old,
                 std::vector<double>& w_new, double* shell_heat = nullptr) {
     const double angle = particle::angle_factor(shape_);
-    const auto char_density = field(ids_.char_density);
+    const auto char_density = solids_->density(char_id_);
     double w_cut = w_old[cells_], inside = 0.0;
     for (std::size_t i = 0; i < cells_; ++i) {
       const double c = char_density[p * cells_ + i];
@@ -476,9 +476,14 @@ class CharConversion final : public particle::Process {
       field(ids_.gone)[p] = 1.0;
     }
     faces(R_new, w_new);
-    const auto c = char_density.subspan(p * cells_, cells_);
-    const double removed = angle * particle::remap_conservative(w_old, c, w_new, scratch_);
-    std::copy(scratch_.begin(), scratch_.end(), c.begin());
+    // every species of the store (the char and its ash, check_alone()) keeps its density
+    double removed = 0.0;
+    for (std::size_t s = 0; s < solids_->species_count(); ++s) {
+      const auto c = solids_->density(s).subspan(p * cells_, cells_);
+      const double shell = angle * particle::remap_conservative(w_old, c, w_new, scratch_);
+      if (s == char_id_) removed = shell;
+      std::copy(scratch_.begin(), scratch_.end(), c.begin());
+    }
     const double shell = heat.shrink(p, R_new);
     if (shell_heat) *shell_heat += shell;
     return removed;
@@ -502,23 +507,42 @@ class CharConversion final : public particle::Process {
     }
   }
 
-  double mass(std::size_t p) const {
-    const auto char_density = field(ids_.char_density);
-    double m = 0.0;
-    for (std::size_t i = 0; i < cells_; ++i)
-      m += char_density[p * cells_ + i] * particle::angle_factor(shape_) * heat_->grid().cell_volume(i, heat_->radius()[p]);
-    return m;
-  }
+  double mass(std::size_t p) const { return solids_->mass(char_id_, p); }
+  // Volume mean of the store's frame porosity.
   double porosity(std::size_t p) const {
-    const auto char_density = field(ids_.char_density);
     double v = 0.0, e = 0.0;
     for (std::size_t i = 0; i < cells_; ++i) {
       const double V = heat_->grid().cell_volume(i, heat_->radius()[p]);
-      const double solid = (1.0 - eps0_) * (1.0 - std::max(rho0_ - char_density[p * cells_ + i], 0.0) / rho_m0_);
-      e += (1.0 - solid) * V;
+      e += solids_->porosity(p * cells_ + i) * V;
       v += V;
     }
     return e / v;
+  }
+
+  // Shrinking at constant density takes off the outer shell of every species of the cells:
+  // right for the char and its ash, not for wood still pyrolysing or water still drying,
+  // whose loss with the shell no process would book. Such a store is refused.
+  std::string other_species() const {
+    std::string others;
+    for (std::size_t s = 0; s < solids_->species_count(); ++s) {
+      const auto& sp = solids_->species(s);
+      if (s == char_id_ || (sp.name == "ash" && solids_->declared_by(s) == kType)) continue;
+      others += (others.empty() ? "'" : ", '") + sp.name + "' (" + solids_->declared_by(s) + ")";
+    }
+    return others;
+  }
+  void check_alone(const Config& where) const {
+    const std::string others = other_species();
+    if (!others.empty())
+      where.fail("shrinking: constant_density takes the char off the outside, but the cells also hold " + others +
+                 ": use shrinking: none with other processes' species");
+  }
+  void check_alone(const particle::ProcessContext& ctx) const {
+    const std::string others = other_species();
+    if (!others.empty())
+      throw SimulationError(component_, "shrinking", kType, ctx.time,
+                            "shrinking: constant_density takes the char off the outside, but the cells also hold " +
+                                others + ": use shrinking: none with other processes' species");
   }
 
   std::string component_;
@@ -529,30 +553,26 @@ class CharConversion final : public particle::Process {
   std::vector<Reaction> reactions_;
   std::vector<const thermo::Species*> gases_;
   Shrinking shrinking_ = Shrinking::None;
-  double rho0_ = 0.0, rho_m0_ = 0.0, eps0_ = 0.0;
+  bool joined_ = false;  // the char is another process's (pyrolysis'), not the particle material
   double carbon_ = kCarbonMolarMassDefault, carbon_formation_ = 0.0;
   double t_max_ = 0.0;  // K, where the first of the species data ends
-  struct GasMemo {
-    const thermo::Fluid* fluid = nullptr;
-    double T = 0.0, p = 0.0, k = 0.0;
-  } gas_memo_;
-  // The per-particle state in the host's InteriorState (it follows the particles through
-  // append, select and checkpoints): per cell the char density [kg/m3] and the char the heat
-  // batch sees (adjust_properties(): the log-mean of the step during a step, the char
-  // density between steps); per particle kg/s over the last step, J of reaction heat and
-  // kg of char burnt since the start, burnt out (0 or 1), the fluid's conductivity
-  // [W/(m K), -1 before the first step or without a fluid], the initial radius and char,
-  // and seen (0 or 1): those have been taken.
+  // The char per cell [kg/m3] is the store's species char_id_ (the log-mean of the step
+  // during a step, the char left between steps); the per-particle state in the host's
+  // InteriorState (it follows the particles through append, select and checkpoints): kg/s
+  // over the last step, J of reaction heat and kg of char burnt since the start, burnt out
+  // (0 or 1), the initial radius and char, and seen (0 or 1): those have been taken.
   particle::InteriorState* state_ = nullptr;
+  particle::SolidStore* solids_ = nullptr;
+  particle::SolidStore::Id char_id_ = 0;
   struct Fields {
-    particle::InteriorState::Id char_density, effective, rate, heat_released, burnt, gone, k_gas, initial_radius,
-        initial_mass, seen;
+    particle::InteriorState::Id rate, heat_released, burnt, gone, initial_radius, initial_mass, seen;
   } ids_{};
   // Scratch of one step, sized to the batch at before_heat_step(): per cell the char after
-  // the step, the start temperature and (constant density) rho cp T; per particle the burnt
+  // the step, the char the heat step sees, the start temperature and (constant density)
+  // rho cp T; per particle the burnt
   // char, the char kept, the char already removed, the heat, the start surface temperature,
   // the gas moles.
-  std::vector<double> next_, T0_, e0_;
+  std::vector<double> next_, eff_, T0_, e0_;
   std::vector<double> lost_, kept_, removed_, step_heat_, Ts0_, moles_;
   std::vector<char> pending_;
   // Work arrays, sized once.
@@ -586,6 +606,10 @@ void register_char_oxidation_gasification() {
   s->quantity("char_density", "kg/m3",
               "initial apparent char density, at most the material's; default the material's density")
       .positive();
+  s->string("solid",
+            "the species of the particle's solid store that burns: the char a process listed before forms "
+            "(pyrolysis/...), else the particle material is the char")
+      .defaults("char");
   s->choice("shrinking", {"none", "constant_density"},
             "none: the radius stays and the char density falls in every cell (kinetic regime); constant_density: "
             "the char burnt comes off the outside, the radius shrinks and the cells keep their char density")

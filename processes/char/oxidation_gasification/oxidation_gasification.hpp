@@ -1,5 +1,10 @@
-// char/oxidation_gasification: char carbon consumed by the gas at the particle, in the
-// kinetic regime (no film or pore diffusion limit; the gas composition at every cell is the
+// char/oxidation_gasification: char carbon consumed by the gas at the particle. The char is
+// the species `solid` (default "char") of the host's solid store (particle/solid_store.hpp):
+// the char a process listed before forms (pyrolysis/..., so that a wood particle burns the
+// char it made; `char_density` is then refused), or, when none does, the particle material
+// itself, declared as the store's char (and, when `char_density` is below the material's,
+// the rest as "ash" with the material's properties); a `solid` the material is not and no
+// process before forms is a located error. The kinetic regime (no film or pore diffusion limit; the gas composition at every cell is the
 // bulk one) with the volumetric, first-order-in-char rate law of global char kinetics
 //   d rho_c / dt = -sum_i k_i(T) (p_i / 1 bar)^n_i rho_c,   k_i = A_i exp(-E_i / (R T)),
 // for the reactions  (ox)  C + O2 -> CO2,  (co2) C + CO2 -> 2 CO,  (h2o) C + H2O -> CO + H2,
@@ -20,8 +25,8 @@
 // Reaction heat (seed eq. energyyy, source sum_k omega_k H_k, as reduction/tungsten_oxide
 // computes it): dH_i(T) = sum nu h_gas(T) - h_C(T) per mol
 // of carbon from the NASA-7 species data (O2, CO2, H2O, CO, H2) and the char as carbon,
-// h_C(T) = dh_f + M_C h_material(T) with the particle material's sensible enthalpy (the
-// heat batch's cp) and dh_f = 0 (graphite, the reference state; a pure-carbon material's own
+// h_C(T) = dh_f + M_C h_char(T) with the char material's sensible enthalpy (its cp) and
+// dh_f = 0 (graphite, the reference state; a pure-carbon material's own
 // formation_enthalpy when it gives one): C + O2 -393.5, C + CO2 +172.5, C + H2O +131.3
 // kJ/mol at 298.15 K. Q' = -sum n_i dH_i(T) / (V dt) enters the cell where the rate law
 // burns the carbon (probe char_reaction_heat) and heats, during the step, the log-mean
@@ -44,22 +49,24 @@
 // step down to the log-mean char, after it down to the char left), the heat of the step
 // goes to the cells left in proportion to what the rate law released in each;
 // a burnt-out particle keeps a ghost core of 1e-6 r0 and the last heat leaves with the
-// products). Porosity with conversion (mode none): a cell's burnt char no longer counts
-// in the heat batch's rho cp (rho cp drops by (rho_c0 - rho_c) cp), its effective
-// conductivity follows the parallel (Wiener) model k = f k + (1 - f) k_gas (f the solid
+// products); it needs the char (and its ash) alone in the store: with other processes'
+// species (drying's water, pyrolysis' wood) it is a located error. Porosity with
+// conversion (mode none): the store combines the cell's properties: the burnt char no
+// longer counts in rho cp, the conductivity follows the parallel (Wiener) model of the
+// frame and the pore gas, k = f k_char + (1 - f) k_gas for a char particle (f the solid
 // fraction left of the cell's initial solid, k_gas of the surroundings' fluid at its
-// temperature; unchanged without a fluid), and the porosity probe is
-// 1 - (1 - eps0) f (eps0 the material's porosity, 0 when it has none). The initial char
-// density is the material's (`char` in condensed.yaml: 200 kg/m3) unless `char_density`
-// (at most the material's) is given; a particle material whose composition holds no
-// carbon is rejected. Probes: char_mass, char_conversion, char_rate, char_reaction_heat,
+// temperature; unchanged without a fluid), and the porosity probe is the store's,
+// 1 - (1 - eps0) f for a char particle (eps0 the material's porosity, 0 when it has none).
+// The initial char density of a char particle is the material's (`char` in condensed.yaml:
+// 200 kg/m3) unless `char_density` (at most the material's) is given; a char material whose
+// composition holds no carbon is rejected. Probes: char_mass, char_conversion, char_rate, char_reaction_heat,
 // char_porosity; the host's radius probe and particle field show the shrinking. The char
-// per cell and the per-particle books live in the host's state (particle/interior_state.hpp,
-// fields "char/oxidation_gasification/..."): they follow the particles through append and
-// select and are checkpointed by the host; a particle appended later starts with the
+// per cell (store field "solid/char") and the per-particle books (fields
+// "char/oxidation_gasification/...") live in the host's state (particle/interior_state.hpp):
+// they follow the particles through append and select and are checkpointed by the host; a particle appended later starts with the
 // initial char density and its own initial radius and char.
 // LIMITATIONS: no film or pore diffusion (no shrinking-core regime), the gas composition
-// is the YAML's, not the surroundings'; the carbon and the material share one cp.
+// is the YAML's, not the surroundings'; the carbon and its char material share one cp.
 // YAML:
 //
 //   processes:
@@ -72,7 +79,8 @@
 //       oxidation_order: 1
 //       co2_pre_exponential: ...  co2_activation_energy: ...  co2_order: ...
 //       h2o_pre_exponential: ...  h2o_activation_energy: ...  h2o_order: ...
-//       char_density: 200 kg/m3      # optional
+//       solid: char                  # the store's species burnt (default char)
+//       char_density: 200 kg/m3      # optional, a particle of char only
 //       shrinking: none              # none | constant_density
 #pragma once
 

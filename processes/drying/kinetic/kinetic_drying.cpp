@@ -31,12 +31,12 @@ class KineticDrying final : public MoistureProcess {
         if (w <= 0.0) continue;
         const double Tj = T[j];
         const double L = water_.latent_heat(Tj);
-        const double cooling = w * L / heat_capacity(Tj, w);  // K per unit fraction evaporated
+        const double cooling = w * L / heat_capacity(j, Tj, w);  // K per unit fraction evaporated
         const double x = evaporated_fraction(Tj, cooling, dt);
         if (!(x > 0.0)) continue;
         const double w_after = w * (1.0 - x);
         now_.w[j] = w_after;
-        T[j] = temperature_after(Tj, w_after, -x * w * L);
+        T[j] = temperature_after(j, Tj, w_after, -x * w * L);
         record_vapour(ctx, p, x * w * cell_volume(p, i), Tj);
         changed = true;
       }

@@ -94,8 +94,8 @@ class ThermalDrying final : public MoistureProcess {
         if (now_.w[j] <= 0.0 || T[j] <= T_sat) continue;
         const double V = cell_volume(p, i);
         const double Tj = T[j];
-        const double rho_s = solid_->density(Tj);
-        const double excess = rho_s * (solid_->enthalpy(Tj) - solid_->enthalpy(T_sat)) +
+        // the frame's sensible enthalpy above T_sat (rho_s at Tj)
+        const double excess = -solids_->frame_enthalpy_change(j, Tj, T_sat) +
                               now_.w[j] * (water_.liquid().enthalpy(Tj) - water_.liquid().enthalpy(T_sat));
         const double L = water_.latent_heat(T_sat);
         const double evaporable = excess / L;  // kg/m3
@@ -109,7 +109,7 @@ class ThermalDrying final : public MoistureProcess {
           evaporated = now_.w[j];
           const double dE = now_.w[j] * (water_.h_liquid(Tj) - water_.h_vapour(T_sat));
           now_.w[j] = 0.0;
-          T[j] = temperature_after(Tj, 0.0, dE);
+          T[j] = temperature_after(j, Tj, 0.0, dE);
         }
         record_vapour(ctx, p, evaporated * V, T_sat);
         changed = true;
@@ -225,7 +225,7 @@ class ThermalDrying final : public MoistureProcess {
     const double Tj = T[j];
     const double h_c = film_coefficient(p, T_dew, Tj, pressure, x_vapour);
     const double U = 1.0 / (1.0 / h_c + 1.0 / G);
-    const double C = heat_capacity(Tj, now_.w[j]) * V;  // J/K
+    const double C = heat_capacity(j, Tj, now_.w[j]) * V;  // J/K
     // Implicit in the cell temperature: E = U A dt (T_dew - T_new), T_new = Tj + E/C.
     const double UAdt = U * A * dt;
     double E = UAdt * (T_dew - Tj) / (1.0 + UAdt / C);
@@ -248,7 +248,7 @@ class ThermalDrying final : public MoistureProcess {
     if (!(E > 0.0)) return;
     const double m = E / L;  // kg condensed
     now_.w[j] += m / V;
-    T[j] = temperature_after(Tj, now_.w[j], E / V);
+    T[j] = temperature_after(j, Tj, now_.w[j], E / V);
     record_vapour(ctx, p, -m, Tj);
   }
 

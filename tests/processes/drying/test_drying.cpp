@@ -5,6 +5,8 @@
 // that continue bit-for-bit.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+
 #include <cmath>
 #include <numbers>
 #include <vector>
@@ -187,8 +189,13 @@ TEST_CASE("drying: moisture input on wet and dry basis, probes", "[drying]") {
 TEST_CASE("drying: moisture adds water's heat capacity and, if asked, conductivity", "[drying]") {
   Rig rig(constant_wood(), constant_water_database(), Shape::Sphere, 3);
   rig.build("{type: drying/thermal, moisture: 20 %, moisture_conductivity: 1e-3 W m2/(K kg)}", 5e-3, 300.0);
-  std::vector<double> T(3, 350.0), rho_cp(3, 7.5e5), k(3, 0.2);
-  rig.process->adjust_properties(T.data(), 3, rho_cp.data(), k.data());
+  std::vector<double> T(3, 350.0), rho_cp(3), k(3);
+  // the solid store adds the water to the host's material share (7.5e5 J/(m3 K), 0.2 W/(m K))
+  rig.interior.solids().properties(T.data(), 3, rho_cp.data(), k.data(),
+                                   [](const double*, std::size_t n, double* c, double* kk) {
+                                     std::fill(c, c + n, 7.5e5);
+                                     std::fill(kk, kk + n, 0.2);
+                                   });
   const double w = 500.0 * 0.2 / 0.8;
   CHECK(rho_cp[1] == Approx(7.5e5 + w * 4200.0).epsilon(1e-14));
   CHECK(k[2] == Approx(0.2 + 1e-3 * w).epsilon(1e-14));

@@ -206,14 +206,14 @@ TEST_CASE("biomass drying: a restart in the middle of the drying continues bit-f
                    base / "restarted.log") == 0);
   const xdem::io::CheckpointReader a((full / "checkpoint_1200s.h5").string());
   const xdem::io::CheckpointReader b((restarted / "checkpoint_1200s.h5").string());
-  for (const std::string name : {"components/wood/interior/heat", "components/wood/interior/state/drying/thermal/moisture",
+  for (const std::string name : {"components/wood/interior/heat", "components/wood/interior/state/solid/water",
                                  "components/wood/interior/state/drying/thermal/evaporated", "components/wood/energy"}) {
     INFO(name);
     REQUIRE(a.has(name));
     CHECK(a.read_doubles(name) == b.read_doubles(name));
   }
   // The moisture is mid-way: the restart crossed the drying, not a finished particle.
-  const auto moisture = a.read_doubles("components/wood/interior/state/drying/thermal/moisture");
+  const auto moisture = a.read_doubles("components/wood/interior/state/solid/water");
   CHECK(std::any_of(moisture.begin(), moisture.end(), [](double w) { return w > 0.0; }));
   CHECK(read_text(full / "probes.csv") == read_text(restarted / "probes.csv"));
   fs::remove_all(base);

@@ -196,8 +196,12 @@ TEST_CASE("pyrolysis: heat capacity and conductivity follow the conversion from 
   const double w = 500.0 * std::exp(-1.0), ch = 0.25 * (500.0 - w), eta = 1.0 - std::exp(-1.0);
   CHECK(proc.wood()[1] == Approx(w).epsilon(1e-12));
   const double T[1] = {700.0};
-  double rho_cp[1] = {500.0 * 1500.0}, k[1] = {0.2};  // the host's material share
-  rig.process->adjust_properties(T, 1, rho_cp, k);
+  double rho_cp[1] = {0.0}, k[1] = {0.0};
+  // the solid store combines wood and char (the frame replaces the host's material)
+  rig.interior.solids().properties(T, 1, rho_cp, k, [](const double*, std::size_t, double* c, double* kk) {
+    c[0] = 500.0 * 1500.0;
+    kk[0] = 0.2;
+  });
   CHECK(rho_cp[0] == Approx(w * 1500.0 + ch * 1000.0).epsilon(1e-12));
   CHECK(k[0] == Approx((1.0 - eta) * 0.2 + eta * 0.1).epsilon(1e-12));
   // and the heat batch used them in the last step, with the composition at its start (9 s)

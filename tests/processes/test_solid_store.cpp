@@ -1,0 +1,311 @@
+// The one solid store of the particle cells (particle/solid_store.hpp) with the processes
+// on it:
+// - element conservation in a closed particle, to 1e-12 of each element's initial mass:
+//   what stays in the store plus what left as released gas equals the start, for
+//   drying/thermal (H, O of the water), pyrolysis/single_rate (a CH2O wood to C char and
+//   H2O: C, H, O), char/oxidation_gasification (C + O2 -> CO2: C, O) and all three on one
+//   wood particle in hot air with O2, which burns the char it made (char mass rises, then
+//   falls to nothing) with the store's rho cp the sum of its species' at every step;
+// - the combined particle re-sorted, thinned, refilled and checkpointed mid-run continues
+//   bit for bit (the store's columns travel with the particles);
+// - a process asking for a species the material does not have, or declaring a species
+//   another process holds otherwise, is a located error.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <memory>
+#include <numbers>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "core/config.hpp"
+#include "core/error.hpp"
+#include "processes/char/oxidation_gasification/oxidation_gasification.hpp"
+#include "processes/drying/thermal/thermal_drying.hpp"
+#include "processes/pyrolysis/single_rate/single_rate.hpp"
+#include "support/follow_particles.hpp"
+#include "support/interior_rig.hpp"
+#include "thermo/elements.hpp"
+
+using namespace xdem;
+using particle::Shape;
+
+namespace {
+
+void register_processes() {
+  auto& r = particle::process_registry();
+  if (!r.contains("drying/thermal")) plugins::register_drying_thermal();
+  if (!r.contains("pyrolysis/single_rate")) plugins::register_pyrolysis_single_rate();
+  if (!r.contains("char/oxidation_gasification")) plugins::register_char_oxidation_gasification();
+}
+
+double atomic(const std::string& e) { return *thermo::atomic_weight(e); }
+
+// A dry wood of formula CH2O (cellulose's C6H10O5 is close) and a char of carbon, with
+// constant properties: single-rate pyrolysis CH2O -> C + H2O conserves every element when
+// the char yield is the carbon's mass fraction.
+thermo::CondensedPhase test_wood() {
+  return thermo::CondensedPhase::constant("wood_ch2o", 500.0, 1500.0, 0.2)
+      .with_porosity(0.67)
+      .with_composition({{"C", 1.0}, {"H", 2.0}, {"O", 1.0}});
+}
+thermo::CondensedPhase test_char() {
+  return thermo::CondensedPhase::constant("char_c", 200.0, 1000.0, 0.1).with_porosity(0.9).with_composition({{"C", 1.0}});
+}
+double char_yield() { return atomic("C") / (atomic("C") + 2 * atomic("H") + atomic("O")); }
+
+std::string number(double v) {
+  std::ostringstream os;
+  os.precision(17);
+  os << v;
+  return os.str();
+}
+
+const std::string kDrying = "{type: drying/thermal, moisture: 20 %}";
+std::string pyrolysis() {
+  return "{type: pyrolysis/single_rate, char_yield: " + number(char_yield()) +
+         ", volatile_species: {H2O: 1}, char_material: char_c}";
+}
+// Illustrative oxidation constants (not from a source), slow enough that the kinetic
+// regime's heat leaves through the surface without a run-away: k = 5.1e-4 1/s at 1000 K in
+// air, 2.6e-4 1/s at 900 K.
+const std::string kChar =
+    "{type: char/oxidation_gasification, O2_fraction: 0.21, oxidation_pre_exponential: 1 1/s,"
+    " oxidation_activation_energy: 50 kJ/mol}";
+
+struct Rig : test::InteriorRig {
+  std::vector<particle::Process*> processes;
+  Rig(thermo::CondensedPhase solid, std::size_t cells, std::size_t particles = 1)
+      : InteriorRig(std::move(solid), database(), Shape::Sphere, cells, particles) {
+    register_processes();
+  }
+  static thermo::CondensedPhaseDatabase database() {
+    auto db = thermo::CondensedPhaseDatabase::load_default();
+    db.add(test_char());
+    return db;
+  }
+  // Builds the processes of `list` (YAML maps) in order, every particle of radius R at T0.
+  void build_all(const std::vector<std::string>& list, double R, double T0) {
+    heat.set_radius(R);
+    heat.set_temperature(T0);
+    for (const auto& yaml : list) {
+      const Config node = Config::parse_string(yaml, "process.yaml");
+      process = &interior.add_process(node, {"wood", &test::species_database(), &condensed});
+      processes.push_back(process);
+    }
+    heat.update_outputs();
+  }
+  double probe_of(std::size_t k, const std::string& q) const { return processes.at(k)->probe(q, 0); }
+
+  // Element masses [kg] of particle 0: the store's species plus the gases released so far.
+  std::map<std::string, double> elements(bool with_released) const {
+    std::vector<std::pair<std::string, double>> v;
+    interior.solids().add_element_masses(0, v);
+    if (with_released)
+      for (const auto& [name, m] : released_total) {
+        const thermo::Species* sp = test::species_database().find(name);
+        particle::add_elements(sp ? sp->composition() : std::map<std::string, double>{}, name, m, v);
+      }
+    return {v.begin(), v.end()};
+  }
+};
+
+// Worst |now + released - start| / start over the elements of the start; an element not
+// there at the start (O with the gas of char burning) relative to the particle's start mass.
+double worst_element_residual(const std::map<std::string, double>& start, const std::map<std::string, double>& now) {
+  double worst = 0.0, total = 0.0;
+  for (const auto& [e, m0] : start) {
+    const auto it = now.find(e);
+    const double m = it == now.end() ? 0.0 : it->second;
+    worst = std::max(worst, std::abs(m - m0) / m0);
+    total += m0;
+  }
+  for (const auto& [e, m] : now)
+    if (!start.count(e)) worst = std::max(worst, std::abs(m) / total);
+  return worst;
+}
+
+std::string failure(Rig& rig, const std::vector<std::string>& list) {
+  try {
+    rig.build_all(list, 5e-3, 300.0);
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
+}
+
+}  // namespace
+
+TEST_CASE("solid store: drying/thermal conserves the water's H and O", "[solid_store][drying]") {
+  Rig rig(test_wood(), 8);
+  rig.surroundings("N2", 600.0, 1e5, 40.0);
+  rig.build_all({kDrying}, 5e-3, 300.0);
+  const auto start = rig.elements(false);
+  REQUIRE(start.at("H") > 0.0);
+  double worst = 0.0;
+  for (int n = 0; n < 600; ++n) {
+    rig.step(0.5);
+    worst = std::max(worst, worst_element_residual(start, rig.elements(true)));
+  }
+  // it dried part of the water (the test is not of a particle that did nothing)
+  CHECK(rig.total("H2O") > 0.2 * rig.interior.solids().mass(*rig.interior.solids().find("water"), 0));
+  INFO("worst element residual " << worst);
+  CHECK(worst < 1e-12);
+}
+
+TEST_CASE("solid store: pyrolysis/single_rate conserves C, H and O of the wood", "[solid_store][pyrolysis]") {
+  Rig rig(test_wood(), 8);
+  rig.surroundings("N2", 750.0, 1e5, 40.0);
+  rig.build_all({pyrolysis()}, 5e-3, 300.0);
+  const auto start = rig.elements(false);
+  REQUIRE(start.size() == 3);
+  double worst = 0.0;
+  for (int n = 0; n < 400; ++n) {
+    rig.step(0.5);
+    worst = std::max(worst, worst_element_residual(start, rig.elements(true)));
+  }
+  CHECK(rig.probe_of(0, "conversion") > 0.99);
+  INFO("worst element residual " << worst);
+  CHECK(worst < 1e-12);
+}
+
+TEST_CASE("solid store: char/oxidation_gasification conserves C and O with the gas", "[solid_store][char]") {
+  Rig rig(test_char(), 8);
+  rig.surroundings("N2", 1000.0, 1e5, 40.0);
+  rig.build_all({kChar}, 2e-3, 1000.0);
+  const auto start = rig.elements(false);
+  double worst = 0.0;
+  for (int n = 0; n < 200; ++n) {
+    rig.step(20.0);
+    worst = std::max(worst, worst_element_residual(start, rig.elements(true)));
+  }
+  CHECK(rig.probe_of(0, "char_conversion") > 0.5);
+  CHECK(rig.total("O2") < 0.0);  // oxygen taken from the gas ...
+  REQUIRE(start.size() == 1);    // ... by a particle that held only carbon
+  // O: what the gas gave equals what it got back in the CO2 (no O in the particle)
+  auto now = rig.elements(true);
+  CHECK(std::abs(now["O"]) < 1e-12 * -rig.total("O2"));
+  INFO("worst element residual " << worst);
+  CHECK(worst < 1e-12);
+}
+
+TEST_CASE("solid store: a wood particle dries, pyrolyses and burns its own char", "[solid_store][combined]") {
+  Rig rig(test_wood(), 8);
+  rig.surroundings("N2", 900.0, 1e5, 100.0);
+  rig.build_all({kDrying, pyrolysis(), kChar}, 4e-3, 300.0);
+  auto& store = rig.interior.solids();
+  REQUIRE(store.species_count() == 3);  // water, wood, char: the char process took pyrolysis' char
+  const auto water = *store.find("water"), wood = *store.find("wood"), ch = *store.find("char");
+  const auto start = rig.elements(false);
+  REQUIRE(start.size() == 3);  // C, H, O
+  double worst = 0.0, peak = 0.0, worst_rho_cp = 0.0;
+  double t_dry = -1.0, t_peak = 0.0;
+  const std::size_t N = rig.heat.cells();
+  std::vector<double> rho_cp(N), k(N);
+  const auto no_base = [](const double*, std::size_t, double*, double*) { FAIL("the frame replaces the material"); };
+  for (int n = 0; n < 12000; ++n) {
+    // the cells' rho cp is the store's: the sum of its species' (water's cp from the thermo
+    // data, wood's and char's constant), whatever stage the particle is in
+    {
+      const auto T = rig.heat.temperature();
+      const auto* w = rig.condensed.find("water");
+      store.properties(T.data(), N, rho_cp.data(), k.data(), no_base);
+      for (std::size_t i = 0; i < N; ++i) {
+        const double expected =
+            store.density(wood)[i] * 1500.0 + store.density(ch)[i] * 1000.0 + store.density(water)[i] * w->cp(T[i]);
+        worst_rho_cp = std::max(worst_rho_cp, std::abs(rho_cp[i] - expected) / expected);
+      }
+    }
+    rig.step(5.0);
+    worst = std::max(worst, worst_element_residual(start, rig.elements(true)));
+    const double m = store.mass(ch, 0);
+    if (m > peak) {
+      peak = m;
+      t_peak = rig.time;
+    }
+    if (t_dry < 0.0 && store.mass(water, 0) == 0.0) t_dry = rig.time;
+  }
+  const double m_end = store.mass(ch, 0);
+  INFO("dry at " << t_dry << " s, char peak " << peak << " kg at " << t_peak << " s, char left " << m_end
+                 << " kg, worst element residual " << worst << ", worst rho cp " << worst_rho_cp);
+  CHECK(t_dry > 0.0);                                       // the water went
+  const double wood0 = 500.0 * 4.0 / 3.0 * std::numbers::pi * 6.4e-8;  // kg
+  CHECK(store.mass(wood, 0) < 1e-9 * wood0);                           // the wood went
+  // char rose to most of what the wood could give (char_yield of it), then burnt away
+  CHECK(peak > 0.5 * char_yield() * wood0);
+  CHECK(t_peak < rig.time / 2);
+  CHECK(m_end < 1e-6 * peak);
+  CHECK(rig.total("CO2") > 0.0);
+  CHECK(worst < 1e-12);
+  CHECK(worst_rho_cp < 1e-12);
+}
+
+TEST_CASE("solid store: the combined particle's species follow re-sorting, removal, newcomers and checkpoints",
+          "[solid_store][follows]") {
+  const test::MakeRig make = [](const std::vector<double>& radii, const std::vector<double>& temperatures) {
+    auto rig = std::make_unique<Rig>(test_wood(), 6, radii.size());
+    rig->surroundings("N2", 1000.0, 1e5, 60.0);
+    register_processes();
+    rig->heat.set_radius(radii[0]);
+    for (std::size_t p = 0; p < radii.size(); ++p) rig->heat.radius()[p] = radii[p];
+    for (std::size_t p = 0; p < radii.size(); ++p)
+      for (std::size_t i = 0; i < rig->heat.cells(); ++i) rig->heat.temperature()[rig->heat.index(p, i)] = temperatures[p];
+    for (const auto& yaml : {kDrying, pyrolysis(), kChar}) {
+      const Config node = Config::parse_string(yaml, "process.yaml");
+      rig->process = &rig->interior.add_process(node, {"wood", &test::species_database(), &rig->condensed});
+    }
+    rig->heat.update_outputs();
+    return std::unique_ptr<test::InteriorRig>(std::move(rig));
+  };
+  // mid-run: drying, pyrolysis and char burning all under way in some of the particles
+  test::check_follows_particles(make, {3e-3, 2e-3, 4e-3, 2.5e-3}, {300.0, 600.0, 450.0, 800.0}, 300, 0.05);
+}
+
+TEST_CASE("solid store: a species the material lacks, or held otherwise, is a located error", "[solid_store][input]") {
+  {
+    // the char process names a species nobody forms and the wood is not
+    Rig rig(test_wood(), 4);
+    const std::string msg = failure(rig, {kDrying, pyrolysis(),
+                                          "{type: char/oxidation_gasification, solid: coal, O2_fraction: 0.21,"
+                                          " oxidation_pre_exponential: 1e6 1/s, oxidation_activation_energy: 1e5}"});
+    INFO(msg);
+    CHECK(msg.rfind("process.yaml:1:", 0) == 0);
+    CHECK(msg.find("'coal'") != std::string::npos);
+    CHECK(msg.find("does not have") != std::string::npos);
+    CHECK(msg.find("char (pyrolysis/single_rate)") != std::string::npos);  // what the store holds
+  }
+  {
+    // char listed before pyrolysis: the particle would start as char, and pyrolysis' char
+    // would be another column: refused where pyrolysis is declared
+    Rig rig(test_wood(), 4);
+    const std::string msg = failure(rig, {kChar, pyrolysis()});
+    INFO(msg);
+    CHECK(msg.rfind("process.yaml:1:", 0) == 0);
+    CHECK(msg.find("'char'") != std::string::npos);
+    CHECK(msg.find("listed before") != std::string::npos);
+  }
+  {
+    // char_density is for a particle of char, not for pyrolysis' char
+    Rig rig(test_wood(), 4);
+    const std::string msg =
+        failure(rig, {pyrolysis(), "{type: char/oxidation_gasification, char_density: 100 kg/m3, O2_fraction: 0.21,"
+                                   " oxidation_pre_exponential: 1e6 1/s, oxidation_activation_energy: 1e5}"});
+    INFO(msg);
+    CHECK(msg.find("char_density") != std::string::npos);
+    CHECK(msg.find("pyrolysis/single_rate") != std::string::npos);
+  }
+  {
+    // shrinking at constant density would take wood and water off with the shell
+    Rig rig(test_wood(), 4);
+    const std::string msg =
+        failure(rig, {kDrying, pyrolysis(),
+                      "{type: char/oxidation_gasification, shrinking: constant_density, O2_fraction: 0.21,"
+                      " oxidation_pre_exponential: 1e6 1/s, oxidation_activation_energy: 1e5}"});
+    INFO(msg);
+    CHECK(msg.rfind("process.yaml:1:", 0) == 0);
+    CHECK(msg.find("'water' (drying/thermal)") != std::string::npos);
+  }
+}
