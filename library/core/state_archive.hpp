@@ -51,7 +51,7 @@ class StateReader {
   virtual const std::string& path() const = 0;
 
   // Every float vector under a group, recursively, by its path relative to the group
-  // ("heat", "state/drying/thermal/moisture"): the named state of a component part.
+  // ("heat", "state/solid/water"): the named state of a component part.
   std::vector<std::pair<std::string, std::vector<double>>> read_doubles_under(const std::string& group) const {
     std::vector<std::pair<std::string, std::vector<double>>> out;
     collect_doubles(group, "", out);

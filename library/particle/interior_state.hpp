@@ -1,12 +1,12 @@
 // The per-particle state of a batch of particle interiors that is not temperature: what
-// processes declare (moisture per cell, char per cell, the initial mass per particle, a
-// running total per batch) and the host (particle/interior_batch.hpp) allocates, carries
-// through the DEM's inflow, outflow and re-sorting (append, select) and checkpoints by
-// name. A process declares its fields once, when it is built, and reads them through the
+// processes declare (the initial mass per particle, a running total per batch) and the
+// solid species of the cells (solid_store.hpp: one field "solid/<name>" per species), which
+// the host (particle/interior_batch.hpp) allocates, carries through the DEM's inflow,
+// outflow and re-sorting (append, select) and checkpoints by name. A process declares its fields once, when it is built, and reads them through the
 // returned id at every hook: the arrays may move when particles come and go. In the manner
 // of Chrono DEM-Engine's owned per-particle state; no YAML of its own (processes'
 // parameters create the fields):
-//   processes: [{type: drying/thermal, moisture: 40 %}]   # declares drying/thermal/moisture per cell
+//   processes: [{type: drying/thermal, moisture: 40 %}]   # solid/water per cell, drying/thermal/evaporated ...
 #pragma once
 
 #include <cstddef>

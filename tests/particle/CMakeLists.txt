@@ -1,5 +1,5 @@
 xdem_add_test(test_particle SOURCES test_radial_grid.cpp test_heat_conduction.cpp test_analytic_conduction.cpp
-  test_heat_transfer_correlations.cpp test_interior_batch.cpp LIBS xdem_particle)
+  test_heat_transfer_correlations.cpp test_interior_batch.cpp test_solid_store.cpp LIBS xdem_particle)
 xdem_add_test(test_pore_gas SOURCES test_pore_gas.cpp LIBS xdem_particle)
 add_executable(bench_pore_gas_stiffness ${PROJECT_SOURCE_DIR}/bench/pore_gas_stiffness/pore_gas_stiffness.cpp)
 target_link_libraries(bench_pore_gas_stiffness PRIVATE xdem_particle xdem_warnings)
