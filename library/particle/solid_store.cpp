@@ -77,7 +77,7 @@ double SolidStore::mass(Id id, std::size_t p) const {
   const std::size_t N = heat_->cells();
   const double R = heat_->radius()[p], angle = angle_factor(heat_->shape());
   double m = 0.0;
-  for (std::size_t i = 0; i < N; ++i) m += rho[p * N + i] * angle * heat_->grid().cell_volume(i, R);
+  for (std::size_t i = 0; i < N; ++i) m += rho[p * N + i] * (angle * heat_->grid().cell_volume(i, R));
   return m;
 }
 
