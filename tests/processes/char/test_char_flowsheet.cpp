@@ -90,3 +90,42 @@ TEST_CASE("char/oxidation_gasification in a flowsheet: the radius probe shrinks 
   CHECK(Tc.back() < 1090.0);  // gasification is endothermic
   fs::remove_all(dir);
 }
+
+// flowsheets/wood_particle_conversion.yaml: a wet wood sphere in hot air dries, pyrolyses
+// and burns the char pyrolysis formed (one solid store): the water goes first, then the
+// wood; the char rises to what the wood gives (25 % of it) and falls once the wood is gone;
+// the char burning heats the centre above the air.
+TEST_CASE("wood_particle_conversion: one particle dries, pyrolyses and burns its own char", "[cli][char][solid_store]") {
+  const fs::path dir = fs::temp_directory_path() / ("xdem_wood_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  const std::string cmd = std::string(XDEM_BINARY) + " run " + XDEM_SOURCE_DIR +
+                          "/flowsheets/wood_particle_conversion.yaml -q --set time.end=1800s -o " +
+                          (dir / "out").string() + " > " + (dir / "run.txt").string() + " 2>&1";
+  REQUIRE(std::system(cmd.c_str()) == 0);
+  auto p = xdem::testing::read_probe_table(dir / "out" / "probes.csv");
+  const auto& t = p["time"];
+  const auto& water = p["wood.water_mass"];
+  const auto& wood = p["wood.wood_mass"];
+  const auto& ch = p["wood.char_mass"];
+  const auto& Tc = p["wood.T_centre"];
+  REQUIRE(ch.size() == 181);
+  std::size_t peak = 0, dry = 0, gone = 0;
+  for (std::size_t i = 0; i < ch.size(); ++i) {
+    if (ch[i] > ch[peak]) peak = i;
+    if (dry == 0 && water[i] == 0.0) dry = i;
+    if (gone == 0 && wood[i] < 1e-6 * wood[0]) gone = i;
+  }
+  INFO("dry at " << t[dry] << " s, wood gone at " << t[gone] << " s, char peak " << ch[peak] << " kg at " << t[peak]
+                 << " s, char at the end " << ch.back() << " kg, centre " << Tc.back() << " K");
+  CHECK(ch[0] == 0.0);
+  REQUIRE(dry > 0);
+  REQUIRE(gone > 0);
+  CHECK(dry <= gone);
+  CHECK(ch[peak] > 0.9 * 0.25 * wood[0]);  // most of the char the wood gives (part burns meanwhile)
+  CHECK(ch[peak] <= 0.25 * wood[0]);
+  CHECK(ch.back() < 0.6 * ch[peak]);       // and then it burns
+  for (std::size_t i = gone + 1; i < ch.size(); ++i) CHECK(ch[i] < ch[i - 1]);
+  CHECK(Tc.back() > 1073.0);  // char burning heats the particle above the air
+  fs::remove_all(dir);
+}
