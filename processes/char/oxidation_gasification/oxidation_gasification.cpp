@@ -11,7 +11,6 @@
 #include "particle/process.hpp"
 #include "thermo/condensed_phase.hpp"
 #include "thermo/constants.hpp"
-#include "thermo/fluid.hpp"
 #include "thermo/species.hpp"
 
 namespace xdem::processes::charconv {
@@ -546,6 +545,7 @@ class CharConversion final : public particle::Process {
   }
 
   std::string component_;
+  // the char's material: the particle's own, or that of the char a process before formed
   const thermo::CondensedPhase* material_ = nullptr;
   particle::HeatConductionBatch* heat_ = nullptr;
   particle::Shape shape_ = particle::Shape::Sphere;
