@@ -2,8 +2,9 @@
 // on it:
 // - element conservation in a closed particle, to 1e-12 of each element's initial mass:
 //   what stays in the store plus what left as released gas equals the start, for
-//   drying/thermal (H, O of the water), pyrolysis/single_rate (a CH2O wood to C char and
-//   H2O: C, H, O), char/oxidation_gasification (C + O2 -> CO2: C, O) and all three on one
+//   drying/thermal and drying/kinetic (H, O of the water), pyrolysis/single_rate (a CH2O
+//   wood to C char and H2O: C, H, O; competing_rates, whose products are lumped, the total
+//   mass), char/oxidation_gasification (C + O2 -> CO2: C, O) and all three on one
 //   wood particle in hot air with O2, which burns the char it made (char mass rises, then
 //   falls to nothing) with the store's rho cp the sum of its species' at every step;
 // - the combined particle re-sorted, thinned, refilled and checkpointed mid-run continues
@@ -24,7 +25,9 @@
 #include "core/config.hpp"
 #include "core/error.hpp"
 #include "processes/char/oxidation_gasification/oxidation_gasification.hpp"
+#include "processes/drying/kinetic/kinetic_drying.hpp"
 #include "processes/drying/thermal/thermal_drying.hpp"
+#include "processes/pyrolysis/competing_rates/competing_rates.hpp"
 #include "processes/pyrolysis/single_rate/single_rate.hpp"
 #include "support/follow_particles.hpp"
 #include "support/interior_rig.hpp"
@@ -38,7 +41,9 @@ namespace {
 void register_processes() {
   auto& r = particle::process_registry();
   if (!r.contains("drying/thermal")) plugins::register_drying_thermal();
+  if (!r.contains("drying/kinetic")) plugins::register_drying_kinetic();
   if (!r.contains("pyrolysis/single_rate")) plugins::register_pyrolysis_single_rate();
+  if (!r.contains("pyrolysis/competing_rates")) plugins::register_pyrolysis_competing_rates();
   if (!r.contains("char/oxidation_gasification")) plugins::register_char_oxidation_gasification();
 }
 
@@ -139,10 +144,13 @@ std::string failure(Rig& rig, const std::vector<std::string>& list) {
 
 }  // namespace
 
-TEST_CASE("solid store: drying/thermal conserves the water's H and O", "[solid_store][drying]") {
+TEST_CASE("solid store: drying/thermal and drying/kinetic conserve the water's H and O", "[solid_store][drying]") {
+  const std::string kinetic = "{type: drying/kinetic, moisture: 20 %}";
+  const std::string yaml = GENERATE_COPY(kDrying, kinetic);
+  INFO(yaml);
   Rig rig(test_wood(), 8);
   rig.surroundings("N2", 600.0, 1e5, 40.0);
-  rig.build_all({kDrying}, 5e-3, 300.0);
+  rig.build_all({yaml}, 5e-3, 300.0);
   const auto start = rig.elements(false);
   REQUIRE(start.at("H") > 0.0);
   double worst = 0.0;
@@ -169,6 +177,29 @@ TEST_CASE("solid store: pyrolysis/single_rate conserves C, H and O of the wood",
   }
   CHECK(rig.probe_of(0, "conversion") > 0.99);
   INFO("worst element residual " << worst);
+  CHECK(worst < 1e-12);
+}
+
+TEST_CASE("solid store: pyrolysis/competing_rates conserves the mass of the wood", "[solid_store][pyrolysis]") {
+  // its products are lumped pseudo-species (tar, pyrolysis_gas) without a composition: the
+  // balance is of the total mass, wood + char + released
+  Rig rig(test_wood(), 8);
+  rig.surroundings("N2", 750.0, 1e5, 40.0);
+  rig.build_all({"{type: pyrolysis/competing_rates, char_material: char_c}"}, 5e-3, 300.0);
+  auto total = [&](bool with_released) {
+    double m = 0.0;
+    for (const auto& [_, v] : rig.elements(with_released)) m += v;
+    return m;
+  };
+  const double m0 = total(false);
+  double worst = 0.0;
+  for (int n = 0; n < 400; ++n) {
+    rig.step(0.5);
+    worst = std::max(worst, std::abs(total(true) - m0) / m0);
+  }
+  CHECK(rig.probe_of(0, "conversion") > 0.99);
+  CHECK(rig.total("tar") > 0.0);
+  INFO("worst mass residual " << worst);
   CHECK(worst < 1e-12);
 }
 
