@@ -5,9 +5,10 @@
 // (heat_conduction.hpp). Processes act on the WHOLE batch in one call (no per-cell virtual
 // calls). The solid species of the cells (water, wood, char ...) live in the host's one
 // SolidStore (solid_store.hpp), where every process finds the same column for a name and
-// which combines the cells' rho cp, k and porosity; their other per-particle state (per
-// cell or per particle) lives in the host's InteriorState (interior_state.hpp): declared once at construction through
-// ProcessBuildContext::state, read through its id at every hook (the arrays move when
+// which combines the cells' rho cp, k and porosity (declared through
+// ProcessBuildContext::solids); their other per-particle state (per cell or per particle)
+// lives in the host's InteriorState (interior_state.hpp): declared once at construction
+// through ProcessBuildContext::state, read through its id at every hook (the arrays move when
 // particles come, go or are re-sorted), a particle not seen before set up at its first
 // hook; such a process says so with follows_particles(). What a process keeps of its own
 // (boundary data held over a step, reservoirs a host wired: reduction/tungsten_oxide in
@@ -15,7 +16,7 @@
 // per-particle state (follows_particles() false) its host refuses append() and select(). Scratch sized to the batch at each hook is the process's own. The
 // hooks, in the order the host calls them every step:
 //   adjust_properties()  rho*cp and k of each cell beyond what the solid store combines
-//                        (e.g. melting's latent heat, a packed bed's oxides)
+//                        (e.g. melting/enthalpy's rho cp across the melting point)
 //   before_heat_step()   volumetric sources Q' added into heat.heat_source() [W/m3]
 //   (the host solves the heat step)
 //   after_heat_step()    phase change and conversion on the new temperatures (e.g. cells
