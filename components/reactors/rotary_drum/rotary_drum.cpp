@@ -133,7 +133,6 @@ class RotaryDrumGas final : public Component {
     }
     inflow_.resize(S);
     for (std::size_t k = 0; k < S; ++k) inflow_[k] = mass_flow * y_in[k];
-    x_in_ = x_in;
 
     const Parameters w = p.nested("wall");
     h_wall_ = w.quantity("heat_transfer_coefficient");
@@ -505,7 +504,7 @@ class RotaryDrumGas final : public Component {
   std::size_t cells_ = 1;
   bool counter_ = false;
   double T_in_ = 300.0, h_wall_ = 0.0, T_ambient_ = 300.0;
-  std::vector<double> inflow_, x_in_;  // kg/s per species at the inlet; its mole fractions
+  std::vector<double> inflow_;  // kg/s per species at the inlet
   // Per cell (along the axis from the feed end): temperature, mole fractions and species
   // mass flows [kg/s] of the gas leaving it, porosity.
   std::vector<double> T_, x_, flow_, porosity_;
