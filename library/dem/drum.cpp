@@ -122,4 +122,13 @@ void drum_bounds(const DrumSpec& d, double beyond, Vec3& lo, Vec3& hi) {
   CylinderWall(d.point, normalized(d.axis), d.radius, CylinderSide::Inside, 0.0, d.length + beyond).bounds_local(0, lo, hi);
 }
 
+Vec3 inclined_axis(const Vec3& axis, double inclination, const Vec3& gravity) {
+  if (!(norm(gravity) > 0.0)) throw DrumError("inclination", "an inclination is a tilt against gravity, and there is none");
+  const Vec3 a = normalized(axis), up = (-1.0 / norm(gravity)) * gravity;
+  if (std::abs(dot(a, up)) > 1e-9)
+    throw DrumError("axis", "with 'inclination' the axis gives the horizontal direction towards the outlet, but this one "
+                            "is tilted against gravity; give the tilt either in the axis or as the inclination");
+  return std::cos(inclination) * a - std::sin(inclination) * up;
+}
+
 }  // namespace xdem::dem

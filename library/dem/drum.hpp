@@ -63,6 +63,11 @@ class DrumError : public std::invalid_argument {
 // other at their tips, longer than the drum or (STL) outside the shell.
 std::vector<std::unique_ptr<Wall>> drum_walls(const DrumSpec& d);
 
+// The axis of a drum tilted by `inclination` [rad] downwards against `gravity`, from the
+// horizontal direction `axis` towards the outlet (normalised). Throws DrumError at
+// "inclination" without gravity, at "axis" for an axis that is not horizontal.
+Vec3 inclined_axis(const Vec3& axis, double inclination, const Vec3& gravity);
+
 // Checks against the particles: the largest diameter passes the outlet opening and the
 // gap between neighbouring lifters' tips. Throws DrumError.
 void check_drum_particles(const DrumSpec& d, double largest_diameter);

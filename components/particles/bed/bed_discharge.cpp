@@ -25,13 +25,11 @@ BedDrum parse_drum(const Parameters& w, const Vec3& gravity) {
   if (!(norm(axis) > 0.0)) w.fail("axis", "the drum's axis needs a direction (not [0, 0, 0])");
   axis = normalized(axis);
   if (w.given("inclination")) {
-    if (!(norm(gravity) > 0.0)) w.fail("inclination", "an inclination is a tilt against gravity, and this bed has none");
-    const Vec3 up = (-1.0 / norm(gravity)) * gravity;
-    if (std::abs(dot(axis, up)) > 1e-9)
-      w.fail("axis", "with 'inclination' the axis gives the horizontal direction towards the outlet, but this one is "
-                     "tilted against gravity; give the tilt either in the axis or as the inclination");
-    const double a = w.quantity("inclination");
-    axis = std::cos(a) * axis - std::sin(a) * up;
+    try {
+      axis = dem::inclined_axis(axis, w.quantity("inclination"), gravity);
+    } catch (const dem::DrumError& e) {
+      w.fail(e.key(), e.what());
+    }
   }
   s.axis = axis;
   s.radius = w.quantity("radius");

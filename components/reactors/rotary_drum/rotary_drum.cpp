@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "core/log.hpp"
+#include "dem/drum.hpp"
 #include "core/strings.hpp"
 #include "core/vec3.hpp"
 #include "coupling/linearised_heat.hpp"
@@ -74,14 +75,12 @@ class RotaryDrumGas final : public Component {
     if (!(norm(axis) > 0.0)) d.fail("axis", "the drum's axis needs a direction (not [0, 0, 0])");
     axis = normalized(axis);
     if (d.given("inclination")) {
-      const Vec3 g = vec3(p.vector("gravity"));
-      if (!(norm(g) > 0.0)) p.fail("gravity", "an inclination is a tilt against gravity: give the bed's gravity");
-      const Vec3 up = (-1.0 / norm(g)) * g;
-      if (std::abs(dot(axis, up)) > 1e-9)
-        d.fail("axis", "with 'inclination' the axis gives the horizontal direction towards the outlet, but this one is "
-                       "tilted against gravity; give the tilt either in the axis or as the inclination");
-      const double a = d.quantity("inclination");
-      axis = std::cos(a) * axis - std::sin(a) * up;
+      try {
+        axis = dem::inclined_axis(axis, d.quantity("inclination"), vec3(p.vector("gravity")));
+      } catch (const dem::DrumError& e) {
+        if (e.key() == "inclination") p.fail("gravity", std::string(e.what()) + ": give the bed's gravity");
+        d.fail(e.key(), e.what());
+      }
     }
     axis_ = axis;
     radius_ = d.quantity("radius");
