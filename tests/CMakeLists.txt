@@ -14,7 +14,9 @@ function(xdem_add_test name)
   target_link_libraries(${name} PRIVATE Catch2::Catch2 ${T_LIBS} xdem_warnings)
   target_compile_definitions(${name} PRIVATE XDEM_SOURCE_DIR="${PROJECT_SOURCE_DIR}" XDEM_DATA_DIR="${XDEM_DATA_DIR}")
   target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR}/tests)
-  catch_discover_tests(${name} TEST_PREFIX "${name}:" PROPERTIES LABELS ${T_LABEL})
+  # A name that matches no test (Catch2 v2 passes it) is a failure, not a silent pass: the
+  # discovery splits names at ';', so a TEST_CASE name must not hold one.
+  catch_discover_tests(${name} TEST_PREFIX "${name}:" PROPERTIES LABELS ${T_LABEL} FAIL_REGULAR_EXPRESSION "No tests ran")
 endfunction()
 
 add_subdirectory(core)

@@ -225,7 +225,7 @@ TEST_CASE("cfd/porous_zone species: the vapour of drying particles arrives in th
   CHECK(log.find("species") != std::string::npos);
 }
 
-TEST_CASE("cfd/porous_zone species: falling wet particles give their vapour's momentum; a restart is bit for bit",
+TEST_CASE("cfd/porous_zone species: falling wet particles give their vapour's momentum, a restart is bit for bit",
           "[cfd][cli][species][restart]") {
   // Transient, with gravity: the beads fall through the gas while they dry.
   std::string text = replaced(kDrying, "    gravity: [0, 0, 0]\n    hold_after: 0 s\n", "    gravity: [0, 0, -9.81 m/s2]\n");

@@ -168,7 +168,7 @@ connections:
   - {from: bed.sources, to: gas.sources}
 )";
 
-TEST_CASE("bed interiors follow particles in and out; the heat stays accounted for", "[coupling][bed]") {
+TEST_CASE("bed interiors follow particles in and out, the heat stays accounted for", "[coupling][bed]") {
   // Particles flow into a hot stream, fall through an open domain and leave it: every
   // arriving particle gets an interior, every leaving one takes it along, and what the
   // fluid gave them is what the stream tallied.

@@ -203,7 +203,7 @@ TEST_CASE("contact YAML: sub-models by name, located errors", "[dem][contact][re
   CHECK(error_of("{stifness: 1}").find("did you mean 'stiffness'") != std::string::npos);
 }
 
-TEST_CASE("every combination of sub-models runs an impact; the defaults keep their bits", "[dem][contact][registry]") {
+TEST_CASE("every combination of sub-models runs an impact, the defaults keep their bits", "[dem][contact][registry]") {
   int runs = 0, matched = 0;
   for (const auto& [n, ne] : normal_models().entries())
     for (const auto& [d, de] : damping_models().entries())

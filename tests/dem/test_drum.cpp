@@ -254,7 +254,7 @@ TEST_CASE("a drum that cannot be built names the key at fault", "[dem][drum][bad
   }
 }
 
-TEST_CASE("discharged particles leave with their residence times; a restart continues bit for bit",
+TEST_CASE("discharged particles leave with their residence times, a restart continues bit for bit",
           "[dem][drum][restart]") {
   // A steep drum fed at its inlet: the balance fed = held + discharged + lost holds at
   // every moment, every residence time is the discharge time minus the insertion time.

@@ -521,7 +521,7 @@ TEST_CASE("size distributions", "[dem][insertion]") {
   CHECK_THROWS_AS(normal.check(), std::invalid_argument);
 }
 
-TEST_CASE("particle store: fields follow permutation and removal; checkpoint round trip", "[dem][store]") {
+TEST_CASE("particle store: fields follow permutation and removal, checkpoint round trip", "[dem][store]") {
   ParticleStore s;
   const FieldId temp = s.add_field("T_surface", 1, 300.0);
   for (int k = 0; k < 5; ++k) s.add({{double(k), 0, 0}, {}, {}, 1e-3 * (k + 1), 1000, 0});

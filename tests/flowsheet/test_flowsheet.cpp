@@ -304,7 +304,7 @@ connections:
   fs::remove(ckpt);
 }
 
-TEST_CASE("an extensive port feeds one receiver; sequential connections form no cycle", "[flowsheet]") {
+TEST_CASE("an extensive port feeds one receiver, sequential connections form no cycle", "[flowsheet]") {
   register_test_components();
   auto fan = write_flowsheet("fan_out", R"(flowsheet: test
 time: {end: 2 s}

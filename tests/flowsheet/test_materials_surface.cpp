@@ -241,7 +241,7 @@ TEST_CASE("surface heat flux as a table against time: the heat in is its integra
   CHECK(sheet.component("ball").probe("heat_in") == Approx(1.2e6 * A).epsilon(1e-10));
 }
 
-TEST_CASE("a surface held by value takes no fluid; bad surface blocks are located errors", "[surface]") {
+TEST_CASE("a surface held by value takes no fluid, bad surface blocks are located errors", "[surface]") {
   register_components();
   struct Case {
     std::string surface, expect;

@@ -272,7 +272,7 @@ TEST_CASE("released mass: continuity, momentum and the released species in plug 
   CHECK(u_err < 5e-4 * u_in);                           // measured 2.6e-4
 }
 
-TEST_CASE("PISO: the transient cavity reaches Ghia's Re = 100 profile; a restart continues bit for bit",
+TEST_CASE("PISO: the transient cavity reaches Ghia's Re = 100 profile, a restart continues bit for bit",
           "[fluid][piso]") {
   const long n = 24;
   const Mesh mesh = clustered_square(n, 0.5);

@@ -242,7 +242,7 @@ TEST_CASE("convection of a step: the TVD schemes stay within the initial bounds,
   CHECK((c[0] < -0.01 || c[1] > 1.01));
 }
 
-TEST_CASE("boundary conditions by name from the registry; a wrong name or patch is refused", "[fluid][bc]") {
+TEST_CASE("boundary conditions by name from the registry, a wrong name or patch is refused", "[fluid][bc]") {
   const Mesh mesh = square(4, {1.0, 1.0, 1.0}, 0.0);
   VectorField u(mesh, "U", "m/s");
   u.set_bc("ymax", make_vector_bc(xdem::Config::parse_string("{type: fixed_value, value: [2 cm/s, 0, 0]}"), "m/s"));
@@ -360,7 +360,7 @@ TEST_CASE("a linear field is reproduced exactly on a randomly distorted 3D mesh 
   CHECK(err < 1e-10);
 }
 
-TEST_CASE("pcg with the aggregation multigrid: the solution of dic in a third of the iterations; relTol",
+TEST_CASE("pcg with the aggregation multigrid: the solution of dic in a third of the iterations, relTol",
           "[fluid][solver]") {
   // A graded 3D box with a conductance that jumps by 1e4 in a slab (a porous zone's
   // pressure equation), the value fixed on one side: an SPD (negative definite) system.
@@ -406,7 +406,7 @@ TEST_CASE("pcg with the aggregation multigrid: the solution of dic in a third of
   CHECK(m.residual(p.cells()) < 0.05);
 }
 
-TEST_CASE("gauss_seidel sweeps solve a diagonally dominant convection-diffusion system; bad names are refused",
+TEST_CASE("gauss_seidel sweeps solve a diagonally dominant convection-diffusion system, bad names are refused",
           "[fluid][solver]") {
   const Mesh mesh = square(16, {1.0, 1.0, 1.0}, 0.0);
   const FvGeometry g(mesh);

@@ -170,7 +170,7 @@ TEST_CASE("Checkpoint: has, is_group and children describe the hierarchy", "[io]
   CHECK_THROWS_MATCHES(r.children("components/steam"), xdem::InputError, WhatContains({"not found"}));
 }
 
-TEST_CASE("Checkpoint: the final name appears only on close; an abandoned writer leaves nothing", "[io][checkpoint]") {
+TEST_CASE("Checkpoint: the final name appears only on close, an abandoned writer leaves nothing", "[io][checkpoint]") {
   TempDir dir;
   const std::string path = dir.file("checkpoint.h5");
   {

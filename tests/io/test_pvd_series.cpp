@@ -57,7 +57,7 @@ TEST_CASE("PvdSeries: a new series is a valid empty collection at once", "[io][p
   CHECK(p.entries.empty());
 }
 
-TEST_CASE("PvdSeries: every append rewrites the file; times are exact", "[io][pvd]") {
+TEST_CASE("PvdSeries: every append rewrites the file, times are exact", "[io][pvd]") {
   TempDir dir;
   const std::string path = dir.file("particles.pvd");
   const std::vector<double> times{0.0, 1e-300, 0.1, 0.30000000000000004, 1.0 / 3.0, 2.0 / 3.0, 600.0, 1e300};

@@ -56,7 +56,7 @@ TEST_CASE("format_double ignores a locale with a decimal comma", "[io][text]") {
   std::setlocale(LC_NUMERIC, saved.c_str());
 }
 
-TEST_CASE("replace_file swaps contents in whole; read_text_file reports a missing file", "[io][text]") {
+TEST_CASE("replace_file swaps contents in whole, read_text_file reports a missing file", "[io][text]") {
   xdem::io::test::TempDir dir;
   const std::string path = dir.file("a.txt");
   replace_file(path, "one\n");

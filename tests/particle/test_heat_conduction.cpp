@@ -558,7 +558,7 @@ TEST_CASE("throughput: 1e5 spheres x 10 cells", "[.benchmark][particle][heat]") 
   }
 }
 
-TEST_CASE("a fixed surface temperature is checkpointed; a state of version 1 (none) is still read", "[particle][heat][checkpoint]") {
+TEST_CASE("a fixed surface temperature is checkpointed, a state of version 1 (none) is still read", "[particle][heat][checkpoint]") {
   HeatConductionBatch a(Shape::Sphere, 6, 2);
   a.set_properties(1e6, 0.5);
   a.fixed_surface_temperature()[1] = 450.0;  // particle 1 held, particle 0 adiabatic

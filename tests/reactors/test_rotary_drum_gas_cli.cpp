@@ -39,7 +39,7 @@ fs::path write_flowsheet(const std::string& name, const std::string& text) {
 
 }  // namespace
 
-TEST_CASE("reactors/rotary_drum: wet beads in a drum conserve water and energy; a restart is bit for bit",
+TEST_CASE("reactors/rotary_drum: wet beads in a drum conserve water and energy, a restart is bit for bit",
           "[reactors][drum][cli][restart]") {
   const fs::path path = write_flowsheet("example", example());
   const fs::path a = scratch("example_a"), b = scratch("example_b");
@@ -93,4 +93,33 @@ TEST_CASE("reactors/rotary_drum: bad input is a located error before the run", "
     CHECK(r.output.find(c.message) != std::string::npos);
     CHECK(r.output.find("bad.yaml:") != std::string::npos);
   }
+}
+
+TEST_CASE("flowsheets/biomass_drier: the water the chips lose is the vapour the gas gains, the gas's energy closes",
+          "[reactors][drum][cli][drier]") {
+  // The drier shortened to 4 s (the chips fed from 0 s reach the boiling point after about
+  // 2.5 s): at every probe row the chips' evaporated water, in the drum and discharged,
+  // equals what the gas received, and the gas's water and energy balances close, to
+  // round-off (the issue asks 1e-6).
+  const fs::path out = scratch("drier");
+  const auto r = run_xdem("run '" + (fs::path(XDEM_SOURCE_DIR) / "flowsheets" / "biomass_drier.yaml").string() +
+                          "' -q -o '" + out.string() + "' --set time.end=4 --set 'outputs.1.every=4 s'");
+  INFO(r.output);
+  REQUIRE(r.status == 0);
+  auto t = read_probe_table(out / "probes.csv");
+  const auto& evaporated = t["drum.sum_evaporated_mass"];
+  const auto& product = t["drum.product_sum_evaporated_mass"];
+  const auto& received = t["gas.water_received"];
+  REQUIRE(received.size() == 9);  // 0, 0.5, ..., 4 s
+  for (std::size_t k = 0; k < received.size(); ++k) {
+    INFO("row " << k << ": evaporated " << evaporated[k] << " + " << product[k] << " kg, the gas received " << received[k]);
+    CHECK(std::abs(evaporated[k] + product[k] - received[k]) <= 1e-12 * std::abs(received.back()));
+    CHECK(std::abs(t["gas.water_balance"][k]) <= 1e-12);
+    CHECK(std::abs(t["gas.energy_balance"][k]) <= 1e-12);
+  }
+  CHECK(received.back() > 0.0);                        // the chips dry
+  CHECK(t["drum.mean_moisture"].back() < 0.4);          // from the 40 % of the feed
+  CHECK(t["drum.std_moisture"].back() > 0.0);           // unevenly: chips of different ages and sizes
+  CHECK(t["gas.T_out"].back() < 600.0);                 // the air gave them heat
+  CHECK(t["gas.humidity_out"].back() > t["gas.humidity_out"].front());
 }

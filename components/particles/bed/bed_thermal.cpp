@@ -230,6 +230,8 @@ void BedThermal::ProbeStatistics::add(double v) {
 }
 
 double BedThermal::ProbeStatistics::value(const std::string& statistic) const {
+  // Without particles every statistic is 0 (probes are finite; `count` and `discharged`
+  // tell an empty set from a dry product).
   if (count == 0) return 0.0;
   const double n = static_cast<double>(count), mean = sum / n;
   if (statistic == "mean") return mean;

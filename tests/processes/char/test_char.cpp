@@ -386,7 +386,7 @@ TEST_CASE("char/oxidation_gasification: particles re-sorted, removed and added m
   }
 }
 
-TEST_CASE("char/oxidation_gasification: no reactant, no conversion; bad input located", "[char][input]") {
+TEST_CASE("char/oxidation_gasification: no reactant, no conversion, bad input located", "[char][input]") {
   register_char();
   Rig idle(constant_char(), Shape::Plate, 3);
   idle.surroundings("N2", 1000.0, 1e5, 0.0);
